@@ -1,0 +1,90 @@
+cmake_minimum_required(VERSION 3.25)
+project(catana VERSION 0.1.0 DESCRIPTION "Statics of railway overhead contact lines" LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(CATANA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CATANA_TESTS "Build the test suite" ON)
+option(CATANA_BENCH "Build the benchmark program" ON)
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
+pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+
+set(CATANA_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
+    -Wstrict-prototypes -Wmissing-prototypes -Wundef -Wcast-qual -Wvla -Werror)
+if(CATANA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+configure_file(include/catana/version.h.in ${PROJECT_BINARY_DIR}/include/catana/version.h @ONLY)
+
+# The library: one directory per module under src/.
+file(GLOB CATANA_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*/*.c)
+add_library(catana_objects OBJECT ${CATANA_SOURCES})
+target_include_directories(catana_objects PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(catana_objects PRIVATE ${CATANA_WARNINGS})
+target_link_libraries(catana_objects PUBLIC PkgConfig::GSL PkgConfig::LAPACKE PkgConfig::OPENBLAS m)
+
+add_library(catana_static STATIC $<TARGET_OBJECTS:catana_objects>)
+add_library(catana_shared SHARED $<TARGET_OBJECTS:catana_objects>)
+foreach(t catana_static catana_shared)
+  set_target_properties(${t} PROPERTIES OUTPUT_NAME catana)
+  target_include_directories(${t} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${t} PUBLIC PkgConfig::GSL PkgConfig::LAPACKE PkgConfig::OPENBLAS m)
+endforeach()
+set_target_properties(catana_shared PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+# The command-line program: parsing, output formats and plots live here.
+file(GLOB CATANA_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.c)
+list(FILTER CATANA_CLI_SOURCES EXCLUDE REGEX ".*/main\\.c$")
+add_library(catana_cli_objects STATIC ${CATANA_CLI_SOURCES})
+target_include_directories(catana_cli_objects PUBLIC ${PROJECT_SOURCE_DIR}/cli)
+target_compile_options(catana_cli_objects PRIVATE ${CATANA_WARNINGS})
+target_link_libraries(catana_cli_objects PUBLIC catana_static PkgConfig::CJSON)
+add_executable(catana cli/main.c)
+target_compile_options(catana PRIVATE ${CATANA_WARNINGS})
+target_link_libraries(catana PRIVATE catana_cli_objects)
+
+if(CATANA_BENCH)
+  file(GLOB CATANA_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.c)
+  if(CATANA_BENCH_SOURCES)
+    add_executable(catana-bench ${CATANA_BENCH_SOURCES})
+    target_compile_options(catana-bench PRIVATE ${CATANA_WARNINGS})
+    target_link_libraries(catana-bench PRIVATE catana_cli_objects)
+  endif()
+endif()
+
+if(CATANA_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Installation: libraries, headers under include/catana/, pkg-config, program.
+install(TARGETS catana_static catana_shared catana
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/catana DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(FILES ${PROJECT_BINARY_DIR}/include/catana/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/catana)
+configure_file(catana.pc.in ${PROJECT_BINARY_DIR}/catana.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/catana.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+if(EXISTS ${PROJECT_SOURCE_DIR}/docs/catana.1)
+  install(FILES docs/catana.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+endif()

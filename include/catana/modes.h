@@ -1,0 +1,62 @@
+/* catana: natural frequencies and mode shapes of a tensioned-beam span
+ * (seed Eq. 5-11, with the corrected wavenumbers of method.md section 2).
+ *
+ * Mode shapes are written in the overflow-safe basis
+ *   X(x) = A e^{-a(l-x)} + B e^{-a x} + C sin(b x) + D cos(b x),
+ *   a = sqrt(P/(2EI) + sqrt((P/(2EI))^2 + rhoA w^2/EI)),
+ *   b = sqrt(-P/(2EI) + sqrt((P/(2EI))^2 + rhoA w^2/EI)),
+ * so every entry stays bounded however large a l is.  Frequencies are the
+ * roots of det CM(w) = 0, bracketed with the Wittrick-Williams count so that
+ * no mode is missed or found twice.  A span with a rigid vertical mode
+ * (catana_span_has_rigid_mode) lists it first, with w = 0 and a constant
+ * shape.
+ *
+ * Normalisation: every shape has integral_0^l phi^2 dx = l / 2 (the norm of
+ * sin(n pi x / l)); the sign makes the first of phi(0), phi'(0), phi''(0),
+ * phi'''(0) that is not zero positive.
+ */
+#ifndef CATANA_MODES_H
+#define CATANA_MODES_H
+
+#include <stddef.h>
+
+#include <catana/span.h>
+#include <catana/status.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The largest number of modes catana_modes_compute accepts. */
+#define CATANA_MODES_MAX 100000
+
+typedef struct catana_modes catana_modes;
+
+/* The first `count` modes of `span` (count >= 1).  On success *out owns a
+ * new object to be released with catana_modes_free. */
+int catana_modes_compute(const catana_span *span, size_t count,
+                         catana_modes **out, catana_error *err);
+void catana_modes_free(catana_modes *modes); /* accepts NULL */
+
+size_t catana_modes_count(const catana_modes *modes);
+/* Circular frequency of mode i (0-based, ascending), rad/s. */
+double catana_modes_omega(const catana_modes *modes, size_t i);
+/* 1 for the rigid (zero-frequency) translation mode. */
+int catana_modes_is_rigid(const catana_modes *modes, size_t i);
+/* phi_i and its derivatives (derivative 0..3) at x_m in [0, l]. */
+double catana_modes_shape(const catana_modes *modes, size_t i, double x_m,
+                          int derivative);
+/* integral_0^l phi_i dx, closed form. */
+double catana_modes_shape_integral(const catana_modes *modes, size_t i);
+/* integral_0^l phi_i^2 dx, closed form (l / 2 by the normalisation). */
+double catana_modes_shape_norm2(const catana_modes *modes, size_t i);
+
+/* Wittrick-Williams count: the number of natural frequencies of `span`
+ * strictly below omega_rad_s (the rigid mode counts for omega > 0). */
+int catana_modes_count_below(const catana_span *span, double omega_rad_s,
+                             size_t *count, catana_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

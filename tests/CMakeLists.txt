@@ -1,0 +1,21 @@
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+
+# Every tests/test_*.c is one cmocka program and one ctest test.
+file(GLOB CATANA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
+foreach(src ${CATANA_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE ${CATANA_WARNINGS} -Wno-missing-prototypes)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(${name} PRIVATE catana_cli_objects PkgConfig::CMOCKA)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT
+    "CATANA_EXAMPLES=${PROJECT_SOURCE_DIR}/examples;CATANA_TESTDATA=${PROJECT_SOURCE_DIR}/tests/data;CATANA_BIN=$<TARGET_FILE:catana>")
+endforeach()
+
+# Command-line tests: shell scripts tests/cli_*.sh, run against the built program.
+file(GLOB CATANA_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli_*.sh)
+foreach(script ${CATANA_CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME ${name} COMMAND bash ${script} $<TARGET_FILE:catana> ${PROJECT_SOURCE_DIR})
+endforeach()
