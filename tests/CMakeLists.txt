@@ -7,7 +7,13 @@ foreach(src ${CATANA_TEST_SOURCES})
   add_executable(${name} ${src})
   target_compile_options(${name} PRIVATE ${CATANA_WARNINGS} -Wno-missing-prototypes)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
-  target_link_libraries(${name} PRIVATE catana_cli_objects PkgConfig::CMOCKA)
+  # Library tests link the library alone; tests of the CLI's file formats
+  # (test_case_*, test_cli_*) link the CLI objects too.
+  if(name MATCHES "^test_(case|cli)")
+    target_link_libraries(${name} PRIVATE catana_cli_objects PkgConfig::CMOCKA)
+  else()
+    target_link_libraries(${name} PRIVATE catana_static PkgConfig::CMOCKA)
+  endif()
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT
     "CATANA_EXAMPLES=${PROJECT_SOURCE_DIR}/examples;CATANA_TESTDATA=${PROJECT_SOURCE_DIR}/tests/data;CATANA_BIN=$<TARGET_FILE:catana>")

@@ -86,6 +86,8 @@ typedef struct {
   double messenger_wave_speed_m_s;
   catana_deflection *contact;   /* whole shapes, owned by the result */
   catana_deflection *messenger;
+  catana_modes *contact_modes;   /* MODAL: the modes the shapes use, owned */
+  catana_modes *messenger_modes;
 } catana_design_result;
 
 /* Contact-wire span of the design (its steady-arm ends mapped onto

@@ -1,0 +1,959 @@
+/* catana CLI: reading and validating a case file (see case_file.h). */
+#include "case_file.h"
+
+#include <cjson/cJSON.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <catana/modes.h>
+
+#define PATH_SIZE 160
+#define VALUE_SIZE 64
+
+/* snprintf that truncates on purpose (messages are bounded). */
+static void put(char *out, size_t size, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static void put(char *out, size_t size, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(out, size, fmt, ap);
+  va_end(ap);
+}
+
+typedef struct {
+  const char *source;
+  catana_error *err;
+} reader;
+
+static int fail(const reader *r, int status, const char *path,
+                const char *fmt, ...) __attribute__((format(printf, 4, 5)));
+
+static int fail(const reader *r, int status, const char *path,
+                const char *fmt, ...) {
+  if (r->err) {
+    char text[CATANA_ERROR_MESSAGE_SIZE];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(text, sizeof text, fmt, ap);
+    va_end(ap);
+    if (path && path[0])
+      put(r->err->message, sizeof r->err->message, "%s: %s: %s",
+               r->source, path, text);
+    else
+      put(r->err->message, sizeof r->err->message, "%s: %s", r->source,
+               text);
+  }
+  return status;
+}
+
+static void join_key(char *out, const char *parent, const char *key) {
+  if (parent && parent[0])
+    put(out, PATH_SIZE, "%s.%s", parent, key);
+  else
+    put(out, PATH_SIZE, "%s", key);
+}
+
+static void join_index(char *out, const char *parent, size_t i) {
+  put(out, PATH_SIZE, "%s[%zu]", parent, i);
+}
+
+/* ---- formatting values for messages ------------------------------------ */
+
+/* The shortest %g form that reads back as the same double; a real value
+ * always shows a decimal point ("61.0"), as it would in the file. */
+static void format_real(char *out, double v) {
+  if (!isfinite(v)) {
+    put(out, VALUE_SIZE, "%s", isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf"));
+    return;
+  }
+  int p = 1;
+  for (; p <= 17; ++p) {
+    put(out, VALUE_SIZE, "%.*g", p, v);
+    if (strtod(out, NULL) == v)
+      break;
+  }
+  /* 22000 rather than 2.2e+04 for numbers of ordinary size */
+  double a = fabs(v);
+  if (strchr(out, 'e') && a >= 1e-4 && a < 1e15) {
+    int exponent = (int)floor(log10(a));
+    int decimals = p - 1 - exponent;
+    put(out, VALUE_SIZE, "%.*f", decimals > 0 ? decimals : 0, v);
+  }
+  if (!strpbrk(out, ".e"))
+    strncat(out, ".0", VALUE_SIZE - strlen(out) - 1);
+}
+
+/* The same without the forced decimal point, for bounds and counts. */
+static void format_plain(char *out, double v) {
+  format_real(out, v);
+  size_t n = strlen(out);
+  if (n > 2 && strcmp(out + n - 2, ".0") == 0)
+    out[n - 2] = '\0';
+}
+
+/* A printable, shortened copy of a string taken from the file. */
+static void format_string(char *out, size_t size, const char *s) {
+  size_t j = 0, limit = size > 8 ? size - 5 : 0;
+  for (const unsigned char *p = (const unsigned char *)s; *p; ++p) {
+    if (j >= limit) {
+      memcpy(out + j, "...", 4);
+      return;
+    }
+    out[j++] = (*p < 0x20 || *p == 0x7f) ? '?' : (char)*p;
+  }
+  out[j] = '\0';
+}
+
+/* The value as the file spells it, shortened: 61.0, "abc", true, [...]. */
+static void value_text(char *out, size_t size, const cJSON *item) {
+  char s[VALUE_SIZE];
+  if (cJSON_IsString(item)) {
+    format_string(s, sizeof s, item->valuestring);
+    put(out, size, "\"%s\"", s);
+  } else if (cJSON_IsNumber(item)) {
+    format_real(s, item->valuedouble);
+    put(out, size, "%s", s);
+  } else if (cJSON_IsBool(item)) {
+    put(out, size, "%s", cJSON_IsTrue(item) ? "true" : "false");
+  } else if (cJSON_IsNull(item)) {
+    put(out, size, "null");
+  } else if (cJSON_IsArray(item)) {
+    put(out, size, "[...] (%d values)", cJSON_GetArraySize(item));
+  } else {
+    put(out, size, "{...}");
+  }
+}
+
+/* "\"55\" is a string" and the like, for type errors. */
+static void describe_item(char *out, size_t size, const cJSON *item) {
+  static const char *const kinds[] = {"a string", "a number", "a boolean",
+                                      "null", "an array", "an object"};
+  size_t k = cJSON_IsString(item)   ? 0
+             : cJSON_IsNumber(item) ? 1
+             : cJSON_IsBool(item)   ? 2
+             : cJSON_IsNull(item)   ? 3
+             : cJSON_IsArray(item)  ? 4
+                                    : 5;
+  char v[VALUE_SIZE + 24];
+  value_text(v, sizeof v, item);
+  if (k == 3)
+    put(out, size, "null is not a value");
+  else
+    put(out, size, "%s is %s", v, kinds[k]);
+}
+
+static int fail_type(const reader *r, const char *path, const cJSON *item,
+                     const char *expected) {
+  char what[VALUE_SIZE + 32];
+  describe_item(what, sizeof what, item);
+  return fail(r, CATANA_EINVAL, path, "%s; expected %s", what, expected);
+}
+
+/* ---- edit distance ------------------------------------------------------ */
+
+size_t catana_case_edit_distance(const char *a, const char *b, size_t cap) {
+  enum { N = 64 };
+  size_t la = strlen(a), lb = strlen(b);
+  if (la >= N || lb >= N)
+    return cap + 1;
+  if ((la > lb ? la - lb : lb - la) > cap)
+    return cap + 1;
+  size_t d[N + 1][N + 1];
+  for (size_t i = 0; i <= la; ++i)
+    d[i][0] = i;
+  for (size_t j = 0; j <= lb; ++j)
+    d[0][j] = j;
+  for (size_t i = 1; i <= la; ++i) {
+    for (size_t j = 1; j <= lb; ++j) {
+      size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      size_t best = d[i - 1][j - 1] + cost;
+      if (d[i - 1][j] + 1 < best)
+        best = d[i - 1][j] + 1;
+      if (d[i][j - 1] + 1 < best)
+        best = d[i][j - 1] + 1;
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] &&
+          d[i - 2][j - 2] + 1 < best)
+        best = d[i - 2][j - 2] + 1;
+      d[i][j] = best;
+    }
+  }
+  return d[la][lb] > cap ? cap + 1 : d[la][lb];
+}
+
+static const char *closest(const char *word, const char *const *known,
+                           size_t count) {
+  const char *best = NULL;
+  size_t best_d = 3;
+  for (size_t i = 0; i < count; ++i) {
+    size_t d = catana_case_edit_distance(word, known[i], 2);
+    if (d < best_d) {
+      best_d = d;
+      best = known[i];
+    }
+  }
+  return best;
+}
+
+/* ---- objects: unknown and duplicate keys -------------------------------- */
+
+static int check_object(const reader *r, const cJSON *obj, const char *path,
+                        const char *const *known, size_t count) {
+  if (!cJSON_IsObject(obj))
+    return fail_type(r, path[0] ? path : "top level", obj, "a JSON object");
+  for (const cJSON *c = obj->child; c; c = c->next) {
+    char key[PATH_SIZE], shown[VALUE_SIZE];
+    format_string(shown, sizeof shown, c->string ? c->string : "");
+    join_key(key, path, shown);
+    int is_known = 0;
+    for (size_t i = 0; i < count && !is_known; ++i)
+      is_known = c->string && strcmp(c->string, known[i]) == 0;
+    if (!is_known) {
+      const char *hint = c->string ? closest(c->string, known, count) : NULL;
+      if (hint)
+        return fail(r, CATANA_EINVAL, key, "unknown key; did you mean '%s'?",
+                    hint);
+      char list[400] = "";
+      for (size_t i = 0; i < count; ++i) {
+        strncat(list, i ? ", " : "", sizeof list - strlen(list) - 1);
+        strncat(list, known[i], sizeof list - strlen(list) - 1);
+      }
+      return fail(r, CATANA_EINVAL, key, "unknown key (allowed here: %s)",
+                  list);
+    }
+    /* Earlier siblings are all known keys, so this loop stays short. */
+    for (const cJSON *p = obj->child; p != c; p = p->next) {
+      if (strcmp(p->string, c->string) == 0) {
+        char first[VALUE_SIZE + 24], second[VALUE_SIZE + 24];
+        value_text(first, sizeof first, p);
+        value_text(second, sizeof second, c);
+        return fail(r, CATANA_EINVAL, key,
+                    "duplicate key (given as %s, then again as %s); give each "
+                    "key once",
+                    first, second);
+      }
+    }
+  }
+  return CATANA_OK;
+}
+
+/* ---- numbers ------------------------------------------------------------ */
+
+typedef enum { ANY_FINITE, POSITIVE, NON_NEGATIVE } bound;
+
+static const char *bound_text(bound b) {
+  switch (b) {
+  case POSITIVE:
+    return "> 0";
+  case NON_NEGATIVE:
+    return ">= 0";
+  default:
+    return "finite";
+  }
+}
+
+/* A number item: finite and within the bound.  `what` says what is
+ * expected, e.g. "the span length in m". */
+static int number_value(const reader *r, const cJSON *item, const char *path,
+                        bound b, const char *what, double *out) {
+  char expected[160];
+  put(expected, sizeof expected, "a number (%s, %s)", what, bound_text(b));
+  if (!cJSON_IsNumber(item))
+    return fail_type(r, path, item, expected);
+  double v = item->valuedouble;
+  char s[VALUE_SIZE];
+  format_real(s, v);
+  if (!isfinite(v))
+    return fail(r, CATANA_EINVAL, path,
+                "the number overflows a double (%s); expected %s", s,
+                expected);
+  if ((b == POSITIVE && !(v > 0.0)) || (b == NON_NEGATIVE && !(v >= 0.0)))
+    return fail(r, CATANA_EINVAL, path, "%s is not allowed; expected %s", s,
+                expected);
+  *out = v;
+  return CATANA_OK;
+}
+
+static int number_key(const reader *r, const cJSON *obj, const char *parent,
+                      const char *key, int required, double fallback,
+                      bound b, const char *what, double *out, int *given) {
+  char path[PATH_SIZE];
+  join_key(path, parent, key);
+  const cJSON *item = cJSON_GetObjectItemCaseSensitive(obj, key);
+  if (given)
+    *given = item != NULL;
+  if (!item) {
+    if (required)
+      return fail(r, CATANA_EINVAL, path,
+                  "missing; required: a number (%s, %s)", what, bound_text(b));
+    *out = fallback;
+    return CATANA_OK;
+  }
+  return number_value(r, item, path, b, what, out);
+}
+
+/* ---- sections ----------------------------------------------------------- */
+
+static const char *const top_keys[] = {
+    "name",         "gravity_m_s2",   "span_length_m", "encumbrance_m",
+    "contact_wire", "messenger_wire", "droppers",      "steady_arm",
+    "solver"};
+static const char *const wire_keys[] = {"mass_kg_m", "tension_N",
+                                        "bending_stiffness_Nm2", "area_mm2",
+                                        "youngs_modulus_Pa"};
+static const char *const dropper_keys[] = {
+    "positions_m",        "presag_mm",     "midspan_presag_mm",
+    "mass_kg_m",          "clamp_mass_contact_kg",
+    "clamp_mass_messenger_kg"};
+static const char *const steady_arm_keys[] = {"model", "stiffness_N_m",
+                                              "static_force_N"};
+static const char *const solver_keys[] = {"method", "modes"};
+static const char *const steady_arm_models[] = {"rigid", "pinned",
+                                                "flexible"};
+static const char *const methods[] = {"exact", "modal"};
+
+#define COUNT(a) (sizeof(a) / sizeof((a)[0]))
+
+static const cJSON *required_object(const reader *r, const cJSON *parent,
+                                    const char *key, int *st) {
+  const cJSON *item = cJSON_GetObjectItemCaseSensitive(parent, key);
+  if (!item)
+    *st = fail(r, CATANA_EINVAL, key, "missing; required: a JSON object");
+  return item;
+}
+
+static int read_wire(const reader *r, const cJSON *root, const char *key,
+                     catana_case_wire *w) {
+  int st = CATANA_OK;
+  const cJSON *obj = required_object(r, root, key, &st);
+  if (st)
+    return st;
+  st = check_object(r, obj, key, wire_keys, COUNT(wire_keys));
+  if (!st)
+    st = number_key(r, obj, key, "mass_kg_m", 1, 0, POSITIVE,
+                    "mass per metre in kg/m", &w->mass_kg_m, NULL);
+  if (!st)
+    st = number_key(r, obj, key, "tension_N", 1, 0, POSITIVE, "tension in N",
+                    &w->tension_N, NULL);
+  if (!st)
+    st = number_key(r, obj, key, "bending_stiffness_Nm2", 1, 0, POSITIVE,
+                    "bending stiffness EI in N m^2",
+                    &w->bending_stiffness_Nm2, NULL);
+  double area_mm2 = 0.0;
+  if (!st)
+    st = number_key(r, obj, key, "area_mm2", 0, 0, POSITIVE,
+                    "cross-section in mm^2", &area_mm2, &w->has_area);
+  w->area_m2 = area_mm2 * 1e-6;
+  if (!st)
+    st = number_key(r, obj, key, "youngs_modulus_Pa", 0, 0, POSITIVE,
+                    "Young's modulus in Pa", &w->youngs_modulus_Pa,
+                    &w->has_youngs_modulus);
+  return st;
+}
+
+static int read_name(const reader *r, const cJSON *root, const char *fallback,
+                     catana_case *c) {
+  const cJSON *item = cJSON_GetObjectItemCaseSensitive(root, "name");
+  const char *name = fallback;
+  if (item) {
+    if (!cJSON_IsString(item))
+      return fail_type(r, "name", item, "a string (the case's name)");
+    name = item->valuestring;
+    if (!name[0])
+      return fail(r, CATANA_EINVAL, "name",
+                  "\"\" is empty; expected a non-empty string");
+    for (const unsigned char *p = (const unsigned char *)name; *p; ++p)
+      if (*p < 0x20 || *p == 0x7f)
+        return fail(r, CATANA_EINVAL, "name",
+                    "contains a control character; expected printable text");
+  }
+  c->name = malloc(strlen(name) + 1);
+  if (!c->name)
+    return fail(r, CATANA_ENOMEM, "name", "out of memory");
+  strcpy(c->name, name);
+  return CATANA_OK;
+}
+
+/* droppers.positions_m: strictly increasing, strictly inside (0, l). */
+static int read_positions(const reader *r, const cJSON *obj, catana_case *c) {
+  const char *path = "droppers.positions_m";
+  const cJSON *arr = cJSON_GetObjectItemCaseSensitive(obj, "positions_m");
+  if (!arr)
+    return fail(r, CATANA_EINVAL, path,
+                "missing; required: an array of dropper positions in m");
+  if (!cJSON_IsArray(arr))
+    return fail_type(r, path, arr, "an array of dropper positions in m");
+  int n = cJSON_GetArraySize(arr);
+  if (n < 1)
+    return fail(r, CATANA_EINVAL, path,
+                "[] is empty; expected at least one dropper position");
+  c->dropper_count = (size_t)n;
+  c->dropper_position_m = malloc(c->dropper_count * sizeof(double));
+  c->target_sag_mm = malloc(c->dropper_count * sizeof(double));
+  c->target_sag_m = malloc(c->dropper_count * sizeof(double));
+  c->target_height_m = malloc(c->dropper_count * sizeof(double));
+  if (!c->dropper_position_m || !c->target_sag_mm || !c->target_sag_m ||
+      !c->target_height_m)
+    return fail(r, CATANA_ENOMEM, path, "out of memory");
+  char l[VALUE_SIZE];
+  format_plain(l, c->span_length_m);
+  size_t i = 0;
+  for (const cJSON *e = arr->child; e; e = e->next, ++i) {
+    char p[PATH_SIZE], s[VALUE_SIZE], q[VALUE_SIZE];
+    join_index(p, path, i);
+    double x = 0.0;
+    int st = number_value(r, e, p, ANY_FINITE, "position from the left support in m", &x);
+    if (st)
+      return st;
+    format_real(s, x);
+    if (!(x > 0.0 && x < c->span_length_m))
+      return fail(r, CATANA_EINVAL, p, "%s is outside the span (0, %s)", s, l);
+    if (i > 0 && !(x > c->dropper_position_m[i - 1])) {
+      format_real(q, c->dropper_position_m[i - 1]);
+      if (x == c->dropper_position_m[i - 1])
+        return fail(r, CATANA_EINVAL, p,
+                    "%s repeats positions_m[%zu]; positions must be strictly "
+                    "increasing",
+                    s, i - 1);
+      return fail(r, CATANA_EINVAL, p,
+                  "%s is less than positions_m[%zu] = %s; positions must be "
+                  "strictly increasing",
+                  s, i - 1, q);
+    }
+    c->dropper_position_m[i] = x;
+  }
+  return CATANA_OK;
+}
+
+static int read_presag_list(const reader *r, const cJSON *arr,
+                            catana_case *c) {
+  const char *path = "droppers.presag_mm";
+  if (!cJSON_IsArray(arr))
+    return fail_type(r, path, arr, "an array of sags in mm, one per dropper");
+  int n = cJSON_GetArraySize(arr);
+  if ((size_t)n != c->dropper_count)
+    return fail(r, CATANA_EINVAL, path,
+                "%d values for %zu droppers (droppers.positions_m); give one "
+                "sag per dropper",
+                n, c->dropper_count);
+  size_t i = 0;
+  for (const cJSON *e = arr->child; e; e = e->next, ++i) {
+    char p[PATH_SIZE];
+    join_index(p, path, i);
+    double sag_mm = 0.0;
+    int st = number_value(r, e, p, ANY_FINITE,
+                          "sag in mm, positive down", &sag_mm);
+    if (st)
+      return st;
+    c->target_sag_mm[i] = sag_mm;
+  }
+  c->presag_form = CATANA_CASE_PRESAG_LIST;
+  return CATANA_OK;
+}
+
+/* The parabola through (x_first, 0), (l/2, h), (x_last, 0), sag positive
+ * down (seed Eq. 18, method.md section 4: for an asymmetric layout its
+ * vertex is not at l/2). */
+static int read_presag_midspan(const reader *r, const cJSON *item,
+                               catana_case *c) {
+  const char *path = "droppers.midspan_presag_mm";
+  double h_mm = 0.0;
+  int st = number_value(r, item, path, ANY_FINITE,
+                        "mid-span sag in mm, positive down", &h_mm);
+  if (st)
+    return st;
+  size_t n = c->dropper_count;
+  double x1 = c->dropper_position_m[0], xn = c->dropper_position_m[n - 1];
+  double xm = 0.5 * c->span_length_m;
+  if (!(x1 < xm && xm < xn)) {
+    char a[VALUE_SIZE], b[VALUE_SIZE], m[VALUE_SIZE];
+    format_plain(a, x1);
+    format_plain(b, xn);
+    format_plain(m, xm);
+    return fail(r, CATANA_EINVAL, path,
+                "the parabola through the first dropper (%s m), mid-span (%s "
+                "m) and the last dropper (%s m) needs droppers on both sides "
+                "of mid-span; give presag_mm instead",
+                a, m, b);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    double x = c->dropper_position_m[i];
+    c->target_sag_mm[i] = h_mm * (x - x1) * (xn - x) / ((xm - x1) * (xn - xm));
+  }
+  c->target_sag_mm[0] = 0.0;
+  c->target_sag_mm[n - 1] = 0.0;
+  c->presag_form = CATANA_CASE_PRESAG_MIDSPAN;
+  c->midspan_presag_m = h_mm * 1e-3;
+  return CATANA_OK;
+}
+
+static int read_droppers(const reader *r, const cJSON *root, catana_case *c) {
+  int st = CATANA_OK;
+  const cJSON *obj = required_object(r, root, "droppers", &st);
+  if (st)
+    return st;
+  st = check_object(r, obj, "droppers", dropper_keys, COUNT(dropper_keys));
+  if (!st)
+    st = read_positions(r, obj, c);
+  if (st)
+    return st;
+  const cJSON *list = cJSON_GetObjectItemCaseSensitive(obj, "presag_mm");
+  const cJSON *mid = cJSON_GetObjectItemCaseSensitive(obj, "midspan_presag_mm");
+  if (list && mid)
+    return fail(r, CATANA_EINVAL, "droppers",
+                "both presag_mm and midspan_presag_mm are given; give exactly "
+                "one of the two");
+  if (!list && !mid)
+    return fail(r, CATANA_EINVAL, "droppers",
+                "neither presag_mm nor midspan_presag_mm is given; give "
+                "exactly one (the sag at each dropper in mm, or the mid-span "
+                "pre-sag in mm)");
+  st = list ? read_presag_list(r, list, c) : read_presag_midspan(r, mid, c);
+  for (size_t i = 0; !st && i < c->dropper_count; ++i) {
+    c->target_sag_m[i] = c->target_sag_mm[i] * 1e-3;
+    c->target_height_m[i] = -c->target_sag_m[i];
+  }
+  if (!st)
+    st = number_key(r, obj, "droppers", "mass_kg_m", 1, 0, NON_NEGATIVE,
+                    "dropper mass per metre in kg/m", &c->dropper_mass_kg_m,
+                    NULL);
+  if (!st)
+    st = number_key(r, obj, "droppers", "clamp_mass_contact_kg", 1, 0,
+                    NON_NEGATIVE, "mass of a contact-wire clamp in kg",
+                    &c->clamp_mass_contact_kg, NULL);
+  if (!st)
+    st = number_key(r, obj, "droppers", "clamp_mass_messenger_kg", 1, 0,
+                    NON_NEGATIVE, "mass of a messenger clamp in kg",
+                    &c->clamp_mass_messenger_kg, NULL);
+  return st;
+}
+
+/* A string key whose value is one of `choices`; returns its index. */
+static int choice_key(const reader *r, const cJSON *obj, const char *path,
+                      const char *key, const char *const *choices,
+                      size_t count, int required, size_t *index) {
+  char p[PATH_SIZE], list[160] = "";
+  join_key(p, path, key);
+  for (size_t i = 0; i < count; ++i) {
+    strncat(list, i == 0 ? "\"" : (i + 1 == count ? "\" or \"" : "\", \""),
+            sizeof list - strlen(list) - 1);
+    strncat(list, choices[i], sizeof list - strlen(list) - 1);
+  }
+  strncat(list, "\"", sizeof list - strlen(list) - 1);
+  const cJSON *item = cJSON_GetObjectItemCaseSensitive(obj, key);
+  if (!item) {
+    if (required)
+      return fail(r, CATANA_EINVAL, p, "missing; required: %s", list);
+    return CATANA_OK;
+  }
+  if (!cJSON_IsString(item)) {
+    char expected[200];
+    put(expected, sizeof expected, "a string: %s", list);
+    return fail_type(r, p, item, expected);
+  }
+  for (size_t i = 0; i < count; ++i)
+    if (strcmp(item->valuestring, choices[i]) == 0) {
+      *index = i;
+      return CATANA_OK;
+    }
+  char s[VALUE_SIZE];
+  format_string(s, sizeof s, item->valuestring);
+  const char *hint = closest(item->valuestring, choices, count);
+  if (hint)
+    return fail(r, CATANA_EINVAL, p,
+                "\"%s\" is not allowed; expected %s (did you mean '%s'?)", s,
+                list, hint);
+  return fail(r, CATANA_EINVAL, p, "\"%s\" is not allowed; expected %s", s,
+              list);
+}
+
+static int read_steady_arm(const reader *r, const cJSON *root,
+                           catana_case *c) {
+  int st = CATANA_OK;
+  const cJSON *obj = required_object(r, root, "steady_arm", &st);
+  if (st)
+    return st;
+  st = check_object(r, obj, "steady_arm", steady_arm_keys,
+                    COUNT(steady_arm_keys));
+  size_t model = 0;
+  if (!st)
+    st = choice_key(r, obj, "steady_arm", "model", steady_arm_models,
+                    COUNT(steady_arm_models), 1, &model);
+  if (st)
+    return st;
+  static const catana_steady_arm_model models[] = {
+      CATANA_STEADY_ARM_RIGID, CATANA_STEADY_ARM_PINNED,
+      CATANA_STEADY_ARM_FLEXIBLE};
+  c->steady_arm.model = models[model];
+  c->steady_arm.stiffness_N_m = 0.0;
+  c->steady_arm.static_force_N = 0.0;
+  if (c->steady_arm.model != CATANA_STEADY_ARM_FLEXIBLE) {
+    for (size_t i = 1; i < COUNT(steady_arm_keys); ++i) {
+      if (cJSON_GetObjectItemCaseSensitive(obj, steady_arm_keys[i])) {
+        char p[PATH_SIZE];
+        join_key(p, "steady_arm", steady_arm_keys[i]);
+        return fail(r, CATANA_EINVAL, p,
+                    "given for model \"%s\"; only the \"flexible\" model "
+                    "takes it",
+                    steady_arm_models[model]);
+      }
+    }
+    return CATANA_OK;
+  }
+  st = number_key(r, obj, "steady_arm", "stiffness_N_m", 0, 0.0, NON_NEGATIVE,
+                  "vertical stiffness in N/m", &c->steady_arm.stiffness_N_m,
+                  NULL);
+  if (!st)
+    st = number_key(r, obj, "steady_arm", "static_force_N", 0, 0.0,
+                    ANY_FINITE, "upward force on the wire in N",
+                    &c->steady_arm.static_force_N, NULL);
+  return st;
+}
+
+static int read_solver(const reader *r, const cJSON *root, catana_case *c) {
+  c->method = CATANA_METHOD_EXACT;
+  c->modes = 100;
+  const cJSON *obj = cJSON_GetObjectItemCaseSensitive(root, "solver");
+  if (!obj)
+    return CATANA_OK;
+  int st = check_object(r, obj, "solver", solver_keys, COUNT(solver_keys));
+  size_t method = 0;
+  if (!st)
+    st = choice_key(r, obj, "solver", "method", methods, COUNT(methods), 0,
+                    &method);
+  if (st)
+    return st;
+  c->method = method == 1 ? CATANA_METHOD_MODAL : CATANA_METHOD_EXACT;
+  const cJSON *item = cJSON_GetObjectItemCaseSensitive(obj, "modes");
+  if (!item)
+    return CATANA_OK;
+  double v;
+  char expected[80];
+  put(expected, sizeof expected, "an integer in [1, %d]",
+           CATANA_MODES_MAX);
+  if (!cJSON_IsNumber(item))
+    return fail_type(r, "solver.modes", item, expected);
+  v = item->valuedouble;
+  char s[VALUE_SIZE];
+  format_plain(s, v);
+  if (!(v >= 1.0 && v <= (double)CATANA_MODES_MAX) || v != floor(v))
+    return fail(r, CATANA_EINVAL, "solver.modes", "%s is not allowed; expected %s",
+                s, expected);
+  c->modes = (size_t)v;
+  if (c->method == CATANA_METHOD_MODAL && c->modes < c->dropper_count)
+    return fail(r, CATANA_EINVAL, "solver.modes",
+                "%s is less than the number of droppers (%zu); the modal "
+                "method needs at least one mode per dropper",
+                s, c->dropper_count);
+  return CATANA_OK;
+}
+
+static int read_case(const reader *r, const cJSON *root, const char *fallback,
+                     catana_case *c) {
+  int st = check_object(r, root, "", top_keys, COUNT(top_keys));
+  if (!st)
+    st = read_name(r, root, fallback, c);
+  if (!st)
+    st = number_key(r, root, "", "gravity_m_s2", 0, 9.81, POSITIVE,
+                    "gravity in m/s^2", &c->gravity_m_s2, NULL);
+  if (!st)
+    st = number_key(r, root, "", "span_length_m", 1, 0, POSITIVE,
+                    "span length in m", &c->span_length_m, NULL);
+  if (!st)
+    st = number_key(r, root, "", "encumbrance_m", 1, 0, POSITIVE,
+                    "messenger height above the contact wire at the supports "
+                    "in m",
+                    &c->encumbrance_m, NULL);
+  if (!st)
+    st = read_wire(r, root, "contact_wire", &c->contact_wire);
+  if (!st)
+    st = read_wire(r, root, "messenger_wire", &c->messenger_wire);
+  if (!st)
+    st = read_droppers(r, root, c);
+  if (!st)
+    st = read_steady_arm(r, root, c);
+  if (!st)
+    st = read_solver(r, root, c);
+  return st;
+}
+
+/* ---- text: comments, parse errors --------------------------------------- */
+
+/* Blank out // and block comments in place, outside strings.  Unlike
+ * cJSON_Minify this keeps every other byte where it was: Minify also drops
+ * whitespace and stray '/', so "5 5" would read as 55 and "1/2" as 12, and
+ * parse-error offsets would no longer match the file.  Newlines inside
+ * block comments are kept so that line numbers stay right.  Returns the
+ * offset of an unterminated block comment, or (size_t)-1. */
+static size_t blank_comments(char *s) {
+  int in_string = 0;
+  for (size_t i = 0; s[i]; ++i) {
+    if (in_string) {
+      if (s[i] == '\\' && s[i + 1])
+        ++i;
+      else if (s[i] == '"')
+        in_string = 0;
+    } else if (s[i] == '"') {
+      in_string = 1;
+    } else if (s[i] == '/' && s[i + 1] == '/') {
+      for (; s[i] && s[i] != '\n'; ++i)
+        s[i] = ' ';
+      if (!s[i])
+        break;
+    } else if (s[i] == '/' && s[i + 1] == '*') {
+      size_t start = i;
+      s[i] = s[i + 1] = ' ';
+      for (i += 2; s[i] && !(s[i] == '*' && s[i + 1] == '/'); ++i)
+        if (s[i] != '\n')
+          s[i] = ' ';
+      if (!s[i])
+        return start;
+      s[i] = s[i + 1] = ' ';
+      ++i;
+    }
+  }
+  return (size_t)-1;
+}
+
+static void line_column(const char *s, size_t offset, size_t *line,
+                        size_t *column) {
+  *line = 1;
+  *column = 1;
+  for (size_t i = 0; i < offset && s[i]; ++i) {
+    if (s[i] == '\n') {
+      ++*line;
+      *column = 1;
+    } else {
+      ++*column;
+    }
+  }
+}
+
+/* Up to 16 characters either side of `offset`, within its line, leading
+ * blanks dropped. */
+static void snippet(char *out, size_t size, const char *s, size_t offset) {
+  size_t a = offset, b = offset;
+  while (a > 0 && offset - a < 16 && s[a - 1] != '\n')
+    --a;
+  while (s[b] && b - offset < 16 && s[b] != '\n' && s[b] != '\r')
+    ++b;
+  while (a < b && (s[a] == ' ' || s[a] == '\t'))
+    ++a;
+  char piece[40];
+  size_t len = b - a < sizeof piece - 1 ? b - a : sizeof piece - 1;
+  memcpy(piece, s + a, len);
+  piece[len] = '\0';
+  format_string(out, size, piece);
+}
+
+static int is_blank(const char *s) {
+  for (; *s; ++s)
+    if (!(*s == ' ' || *s == '\t' || *s == '\n' || *s == '\r'))
+      return 0;
+  return 1;
+}
+
+static int parse_json(const reader *r, const char *text, cJSON **root) {
+  size_t n = strlen(text);
+  char *copy = malloc(n + 1);
+  if (!copy)
+    return fail(r, CATANA_ENOMEM, NULL, "out of memory");
+  memcpy(copy, text, n + 1);
+  size_t line, column, open = blank_comments(copy);
+  if (open != (size_t)-1) {
+    line_column(copy, open, &line, &column);
+    free(copy);
+    return fail(r, CATANA_EINVAL, NULL,
+                "not valid JSON: the comment at line %zu, column %zu is never "
+                "closed ('*/' missing)",
+                line, column);
+  }
+  if (is_blank(copy)) {
+    free(copy);
+    return fail(r, CATANA_EINVAL, NULL,
+                "the file is empty; expected a JSON object describing one "
+                "span");
+  }
+  const char *end = NULL;
+  *root = cJSON_ParseWithOpts(copy, &end, 1);
+  if (!*root) {
+    size_t offset = end && end >= copy ? (size_t)(end - copy) : 0;
+    line_column(copy, offset, &line, &column);
+    char near[40];
+    snippet(near, sizeof near, copy, offset < n ? offset : n);
+    free(copy);
+    return fail(r, CATANA_EINVAL, NULL,
+                "not valid JSON at line %zu, column %zu (near '%s'); expected "
+                "a JSON object (comments // and /* */ are allowed)",
+                line, column, near);
+  }
+  free(copy);
+  return CATANA_OK;
+}
+
+/* ---- public ------------------------------------------------------------- */
+
+static int parse_named(const char *text, const char *source,
+                       const char *fallback_name, catana_case **out,
+                       catana_error *err) {
+  reader r = {source ? source : "case", err};
+  *out = NULL;
+  if (!text)
+    return fail(&r, CATANA_EINVAL, NULL, "no text (NULL)");
+  cJSON *root = NULL;
+  int st = parse_json(&r, text, &root);
+  if (st)
+    return st;
+  catana_case *c = calloc(1, sizeof *c);
+  if (!c) {
+    cJSON_Delete(root);
+    return fail(&r, CATANA_ENOMEM, NULL, "out of memory");
+  }
+  c->source = malloc(strlen(r.source) + 1);
+  if (!c->source)
+    st = fail(&r, CATANA_ENOMEM, NULL, "out of memory");
+  else
+    strcpy(c->source, r.source);
+  if (!st)
+    st = read_case(&r, root, fallback_name ? fallback_name : r.source, c);
+  cJSON_Delete(root);
+  if (st) {
+    catana_case_free(c);
+    return st;
+  }
+  *out = c;
+  return CATANA_OK;
+}
+
+int catana_case_parse_text(const char *text, const char *source,
+                           catana_case **out, catana_error *err) {
+  return parse_named(text, source, NULL, out, err);
+}
+
+static const char *base_name(const char *path) {
+  const char *slash = strrchr(path, '/');
+  return slash && slash[1] ? slash + 1 : path;
+}
+
+/* The whole file into a NUL-terminated buffer, at most max bytes. */
+static int read_all(const reader *r, const char *path, char **text) {
+  FILE *f = fopen(path, "rb");
+  if (!f)
+    return fail(r, CATANA_EINVAL, NULL, "cannot open: %s", strerror(errno));
+  size_t cap = 65536, n = 0;
+  char *buf = malloc(cap + 1);
+  int st = buf ? CATANA_OK : fail(r, CATANA_ENOMEM, NULL, "out of memory");
+  while (!st) {
+    if (n == cap) {
+      if (cap > CATANA_CASE_FILE_MAX_BYTES) {
+        st = fail(r, CATANA_ERANGE, NULL,
+                  "larger than %zu bytes (16 MiB); a case file is refused "
+                  "beyond that",
+                  CATANA_CASE_FILE_MAX_BYTES);
+        break;
+      }
+      size_t grown = cap * 2 > CATANA_CASE_FILE_MAX_BYTES + 1
+                         ? CATANA_CASE_FILE_MAX_BYTES + 1
+                         : cap * 2;
+      char *p = realloc(buf, grown + 1);
+      if (!p) {
+        st = fail(r, CATANA_ENOMEM, NULL, "out of memory");
+        break;
+      }
+      buf = p;
+      cap = grown;
+    }
+    size_t got = fread(buf + n, 1, cap - n, f);
+    n += got;
+    if (got == 0) {
+      if (ferror(f))
+        st = fail(r, CATANA_EINVAL, NULL, "cannot read: %s", strerror(errno));
+      break;
+    }
+  }
+  fclose(f);
+  if (!st && n > CATANA_CASE_FILE_MAX_BYTES)
+    st = fail(r, CATANA_ERANGE, NULL,
+              "larger than %zu bytes (16 MiB); a case file is refused beyond "
+              "that",
+              CATANA_CASE_FILE_MAX_BYTES);
+  if (!st && memchr(buf, '\0', n))
+    st = fail(r, CATANA_EINVAL, NULL,
+              "contains a NUL byte; expected a JSON text file");
+  if (st) {
+    free(buf);
+    return st;
+  }
+  buf[n] = '\0';
+  *text = buf;
+  return CATANA_OK;
+}
+
+int catana_case_read_file(const char *path, catana_case **out,
+                          catana_error *err) {
+  reader r = {path ? path : "(null)", err};
+  *out = NULL;
+  if (!path)
+    return fail(&r, CATANA_EINVAL, NULL, "no file name");
+  char *text = NULL;
+  int st = read_all(&r, path, &text);
+  if (st)
+    return st;
+  st = parse_named(text, path, base_name(path), out, err);
+  free(text);
+  return st;
+}
+
+void catana_case_free(catana_case *c) {
+  if (!c)
+    return;
+  free(c->name);
+  free(c->source);
+  free(c->dropper_position_m);
+  free(c->target_sag_mm);
+  free(c->target_sag_m);
+  free(c->target_height_m);
+  free(c);
+}
+
+static catana_wire design_wire(const catana_case_wire *w) {
+  catana_wire out = {w->mass_kg_m, w->tension_N, w->bending_stiffness_Nm2};
+  return out;
+}
+
+void catana_case_design_input(const catana_case *c, catana_design_input *in) {
+  memset(in, 0, sizeof *in);
+  in->gravity_m_s2 = c->gravity_m_s2;
+  in->span_length_m = c->span_length_m;
+  in->encumbrance_m = c->encumbrance_m;
+  in->contact_wire = design_wire(&c->contact_wire);
+  in->messenger_wire = design_wire(&c->messenger_wire);
+  in->dropper_count = c->dropper_count;
+  in->dropper_position_m = c->dropper_position_m;
+  in->target_height_m = c->target_height_m;
+  in->dropper_mass_kg_m = c->dropper_mass_kg_m;
+  in->clamp_mass_contact_kg = c->clamp_mass_contact_kg;
+  in->clamp_mass_messenger_kg = c->clamp_mass_messenger_kg;
+  in->steady_arm = c->steady_arm;
+  in->method = c->method;
+  in->modes = c->modes;
+}
+
+const char *catana_case_steady_arm_name(catana_steady_arm_model model) {
+  switch (model) {
+  case CATANA_STEADY_ARM_RIGID:
+    return "rigid";
+  case CATANA_STEADY_ARM_PINNED:
+    return "pinned";
+  case CATANA_STEADY_ARM_FLEXIBLE:
+    return "flexible";
+  }
+  return "unknown";
+}
+
+const char *catana_case_method_name(catana_method method) {
+  return method == CATANA_METHOD_MODAL ? "modal" : "exact";
+}

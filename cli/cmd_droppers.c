@@ -1,0 +1,370 @@
+/* catana droppers: dropper forces and lengths that put the contact wire on
+ * its pre-sag (seed Eq. 17-19), with the checks of method.md section 4. */
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <catana/modes.h>
+
+#include "commands.h"
+#include "default_case.h"
+#include "solve.h"
+
+const catana_cli_command_text catana_cli_droppers_text = {
+    "droppers",
+    "usage: catana droppers [CASE.json] [--json] [--csv DIR] "
+    "[--method exact|modal] [--modes N]",
+    "usage: catana droppers [CASE.json] [--json] [--csv DIR] "
+    "[--method exact|modal] [--modes N]\n"
+    "\n"
+    "Dropper forces that put the contact wire on its pre-sag at every\n"
+    "dropper, the dropper lengths, the support forces and the wave speeds\n"
+    "of one span.  Without CASE.json: the seed benchmark with a rigid and\n"
+    "then a flexible steady arm, beside the seed's reference values.\n"
+    "\n"
+    "options:\n"
+    "  --json            print JSON (an array of two objects for the default)\n"
+    "  --csv DIR         also write DIR/droppers.csv (default case:\n"
+    "                    droppers_rigid.csv and droppers_flexible.csv)\n"
+    "  --method M        exact or modal (default: the case's solver.method)\n"
+    "  --modes N         modes per wire for the modal method, N >= droppers\n"
+    "  -h, --help        this help\n"
+    "\n"
+    "exit status: 0 success (warnings go to stderr), 1 numerical failure,\n"
+    "2 bad case file or option.\n"};
+
+typedef struct {
+  const catana_case *c;
+  catana_design_input in;
+  catana_design_result *r;
+  cJSON *warnings; /* array of strings */
+} run;
+
+static const char *const method_names[] = {"exact", "modal"};
+
+/* ---- overrides from the command line ------------------------------------ */
+
+static int apply_overrides(const catana_cli_command_text *text, run *u,
+                           const catana_cli_option *method_opt,
+                           const catana_cli_option *modes_opt,
+                           catana_method method, size_t modes) {
+  if (method_opt->given)
+    u->in.method = method;
+  if (modes_opt->given) {
+    if (u->in.method != CATANA_METHOD_MODAL)
+      return catana_cli_usage_error(
+          text, "option '--modes' applies to the modal method only; add "
+                "--method modal");
+    u->in.modes = modes;
+  }
+  if (u->in.method == CATANA_METHOD_MODAL && u->in.modes < u->in.dropper_count)
+    return catana_cli_usage_error(
+        text, "%s: %zu modes (%s) are fewer than the %zu droppers; the modal "
+              "method needs at least one mode per dropper",
+        u->c->source, u->in.modes,
+        modes_opt->given ? "--modes" : "solver.modes", u->in.dropper_count);
+  return 0;
+}
+
+/* ---- warnings ----------------------------------------------------------- */
+
+static int collect_warnings(run *u) {
+  const catana_design_result *r = u->r;
+  u->warnings = cJSON_CreateArray();
+  if (!u->warnings)
+    return 0;
+  int ok = 1;
+  for (size_t i = 0; i < r->dropper_count && ok; ++i) {
+    char w[256];
+    if (r->compressed && r->compressed[i]) {
+      snprintf(w, sizeof w,
+               "dropper %zu at %.3f m is compressed: force %.2f N < 0, and a "
+               "dropper cannot push (revise the target sag)",
+               i + 1, r->position_m[i], r->force_N[i]);
+      catana_cli_json_add(u->warnings, NULL, cJSON_CreateString(w), &ok);
+    }
+    if (!(r->length_m[i] > 0.0)) {
+      snprintf(w, sizeof w,
+               "dropper %zu at %.3f m has a length of %.4f m, not positive: "
+               "the contact wire would be at or above the messenger",
+               i + 1, r->position_m[i], r->length_m[i]);
+      catana_cli_json_add(u->warnings, NULL, cJSON_CreateString(w), &ok);
+    }
+  }
+  return ok;
+}
+
+/* ---- text --------------------------------------------------------------- */
+
+/* A force as printed with two decimals, without "-0.00". */
+static double shown(double v) { return fabs(v) < 0.005 ? 0.0 : v; }
+
+static void print_steady_arm(catana_cli_text *t, const catana_design_input *in) {
+  const catana_steady_arm *s = &in->steady_arm;
+  catana_cli_text_printf(t, "steady arm %s", catana_case_steady_arm_name(s->model));
+  if (s->model == CATANA_STEADY_ARM_FLEXIBLE)
+    catana_cli_text_printf(t, " (stiffness %g N/m, static force %g N)",
+                           s->stiffness_N_m, s->static_force_N);
+  if (in->method == CATANA_METHOD_MODAL)
+    catana_cli_text_printf(t, "; modal method, %zu modes per wire\n", in->modes);
+  else
+    catana_cli_text_printf(t, "; exact solution\n");
+}
+
+static void print_table(catana_cli_text *t, const run *u, int reference) {
+  const catana_design_result *r = u->r;
+  const catana_case *c = u->c;
+  int rigid = u->in.steady_arm.model != CATANA_STEADY_ARM_FLEXIBLE;
+  const char *ref_head = !reference ? "" : rigid ? "   seed FEM (N)"
+                                                 : "  seed CatAna (N)";
+  catana_cli_text_printf(t, "%s\n", c->name);
+  print_steady_arm(t, &u->in);
+  catana_cli_text_printf(t, "\n dropper   position  target sag      force     "
+                            "length%s\n",
+                         ref_head);
+  catana_cli_text_printf(t, "                (m)        (mm)        (N)        "
+                            "(m)\n");
+  for (size_t i = 0; i < r->dropper_count; ++i) {
+    catana_cli_text_printf(t, "%8zu %10.3f %11.1f %10.2f %10.4f", i + 1,
+                           r->position_m[i], c->target_sag_mm[i],
+                           shown(r->force_N[i]), r->length_m[i]);
+    if (reference && rigid && (i == 0 || i + 1 == r->dropper_count))
+      catana_cli_text_printf(t, "   %12s", "155-172");
+    else if (reference && !rigid && i < CATANA_SEED_DROPPER_COUNT)
+      catana_cli_text_printf(t, "  %15.2f", catana_seed_catana_force_N[i]);
+    catana_cli_text_printf(t, "%s\n",
+                           r->compressed && r->compressed[i] ? "  compressed"
+                                                             : "");
+  }
+  double diff = 100.0 * (r->total_force_N - r->carried_weight_N) /
+                r->carried_weight_N;
+  catana_cli_text_printf(t, "\ntotal dropper force  %10.2f N\n",
+                         r->total_force_N);
+  catana_cli_text_printf(t, "carried weight       %10.2f N    contact wire "
+                            "over the span + contact clamps\n",
+                         r->carried_weight_N);
+  catana_cli_text_printf(t, "difference           %10.2f %%    %s\n",
+                         shown(diff),
+                         rigid ? "the steady arms carry the rest"
+                               : "(total - carried) / carried");
+  catana_cli_text_printf(t, "steady-arm forces    left %.2f N, right %.2f N "
+                            "(up on the contact wire)\n",
+                         shown(r->contact_support_force_N[0]),
+                         shown(r->contact_support_force_N[1]));
+  catana_cli_text_printf(t, "messenger supports   left %.2f N, right %.2f N "
+                            "(up on the messenger)\n",
+                         shown(r->messenger_support_force_N[0]),
+                         shown(r->messenger_support_force_N[1]));
+  double c07 = 0.7 * r->contact_wave_speed_m_s;
+  catana_cli_text_printf(t, "wave speed           contact wire %.2f m/s, "
+                            "messenger wire %.2f m/s (c = sqrt(T / rhoA))\n",
+                         r->contact_wave_speed_m_s,
+                         r->messenger_wave_speed_m_s);
+  catana_cli_text_printf(t, "                     usual rule: operating speed "
+                            "at most 0.7 c = %.1f m/s = %.0f km/h\n",
+                         c07, c07 * 3.6);
+  if (reference && rigid)
+    catana_cli_text_printf(
+        t, "reference            seed Table 4, FEM programs (steady arm holds "
+           "the wire): first dropper %.0f-%.0f N\n",
+        CATANA_SEED_FEM_D1_MIN_N, CATANA_SEED_FEM_D1_MAX_N);
+  else if (reference)
+    catana_cli_text_printf(
+        t, "reference            seed Table 4, CatAna (steady arm carries no "
+           "static load): first dropper %.2f N, total 746.79 N\n",
+        catana_seed_catana_force_N[0]);
+}
+
+/* ---- JSON --------------------------------------------------------------- */
+
+static cJSON *pair(double a, double b) {
+  double v[2] = {a, b};
+  return cJSON_CreateDoubleArray(v, 2);
+}
+
+static cJSON *run_json(const run *u, int *ok) {
+  const catana_design_result *r = u->r;
+  cJSON *o = cJSON_CreateObject();
+  if (!o) {
+    *ok = 0;
+    return NULL;
+  }
+  catana_cli_json_string(o, "case", u->c->name, ok);
+  catana_cli_json_string(o, "method", catana_case_method_name(u->in.method), ok);
+  if (u->in.method == CATANA_METHOD_MODAL)
+    catana_cli_json_number(o, "modes", (double)u->in.modes, ok);
+  else
+    catana_cli_json_null(o, "modes", ok);
+  catana_cli_json_string(
+      o, "steady_arm", catana_case_steady_arm_name(u->in.steady_arm.model), ok);
+  cJSON *ds = catana_cli_json_add(o, "droppers", cJSON_CreateArray(), ok);
+  for (size_t i = 0; ds && i < r->dropper_count; ++i) {
+    cJSON *d = catana_cli_json_add(ds, NULL, cJSON_CreateObject(), ok);
+    catana_cli_json_number(d, "position_m", r->position_m[i], ok);
+    catana_cli_json_number(d, "presag_mm", u->c->target_sag_mm[i], ok);
+    catana_cli_json_number(d, "force_N", r->force_N[i], ok);
+    catana_cli_json_number(d, "length_m", r->length_m[i], ok);
+    catana_cli_json_bool(d, "compressed", r->compressed && r->compressed[i], ok);
+  }
+  catana_cli_json_number(o, "total_force_N", r->total_force_N, ok);
+  catana_cli_json_number(o, "carried_weight_N", r->carried_weight_N, ok);
+  cJSON *s = catana_cli_json_add(o, "support_force_N", cJSON_CreateObject(), ok);
+  catana_cli_json_add(s, "contact_wire",
+                      pair(r->contact_support_force_N[0],
+                           r->contact_support_force_N[1]),
+                      ok);
+  catana_cli_json_add(s, "messenger_wire",
+                      pair(r->messenger_support_force_N[0],
+                           r->messenger_support_force_N[1]),
+                      ok);
+  cJSON *w = catana_cli_json_add(o, "wave_speed_m_s", cJSON_CreateObject(), ok);
+  catana_cli_json_number(w, "contact_wire", r->contact_wave_speed_m_s, ok);
+  catana_cli_json_number(w, "messenger_wire", r->messenger_wave_speed_m_s, ok);
+  catana_cli_json_add(o, "warnings", cJSON_Duplicate(u->warnings, 1), ok);
+  return o;
+}
+
+/* ---- CSV ---------------------------------------------------------------- */
+
+static void csv_text(const run *u, catana_cli_text *t) {
+  const catana_design_result *r = u->r;
+  catana_cli_text_append(t, "position_m,presag_mm,force_N,length_m\n");
+  for (size_t i = 0; i < r->dropper_count; ++i) {
+    char a[32], b[32], c[32], d[32];
+    catana_cli_text_printf(t, "%s,%s,%s,%s\n",
+                           catana_cli_format_number(a, r->position_m[i]),
+                           catana_cli_format_number(b, u->c->target_sag_mm[i]),
+                           catana_cli_format_number(c, r->force_N[i]),
+                           catana_cli_format_number(d, r->length_m[i]));
+  }
+}
+
+static int write_csv(const char *dir, const run *runs, size_t n,
+                     int is_default) {
+  char message[CATANA_ERROR_MESSAGE_SIZE];
+  catana_cli_pending_file files[CATANA_CLI_MAX_CASES];
+  memset(files, 0, sizeof files);
+  if (catana_cli_make_directory(dir) != 0) {
+    catana_cli_error("droppers: --csv %s: cannot create the directory: %s",
+                     dir, strerror(errno));
+    return CATANA_EXIT_USAGE;
+  }
+  for (size_t i = 0; i < n; ++i) {
+    char path[4096];
+    if (is_default)
+      snprintf(path, sizeof path, "%s/droppers_%s.csv", dir,
+               catana_case_steady_arm_name(runs[i].in.steady_arm.model));
+    else
+      snprintf(path, sizeof path, "%s/droppers.csv", dir);
+    catana_cli_text t = {0};
+    csv_text(&runs[i], &t);
+    int rc = catana_cli_prepare_file(path, &t, &files[i], message);
+    catana_cli_text_free(&t);
+    if (rc != 0) {
+      catana_cli_discard_files(files, i);
+      catana_cli_error("droppers: --csv: %s", message);
+      return CATANA_EXIT_USAGE;
+    }
+  }
+  if (catana_cli_commit_files(files, n, message) != 0) {
+    catana_cli_error("droppers: --csv: %s", message);
+    return CATANA_EXIT_USAGE;
+  }
+  return CATANA_EXIT_OK;
+}
+
+/* ---- the command -------------------------------------------------------- */
+
+static int build_output(const run *runs, size_t n, int json, int is_default,
+                        catana_cli_text *out) {
+  int ok = 1;
+  if (!json) {
+    for (size_t i = 0; i < n; ++i) {
+      if (i)
+        catana_cli_text_append(out, "\n");
+      print_table(out, &runs[i], is_default);
+    }
+    return !out->failed;
+  }
+  cJSON *doc = is_default ? cJSON_CreateArray() : run_json(&runs[0], &ok);
+  if (!doc)
+    return 0;
+  for (size_t i = 0; is_default && i < n; ++i)
+    catana_cli_json_add(doc, NULL, run_json(&runs[i], &ok), &ok);
+  catana_cli_json_print(doc, out, &ok);
+  cJSON_Delete(doc);
+  return ok && !out->failed;
+}
+
+static void print_warnings(const run *runs, size_t n) {
+  for (size_t i = 0; i < n; ++i) {
+    const cJSON *w;
+    cJSON_ArrayForEach(w, runs[i].warnings)
+      fprintf(stderr, "catana: warning: %s: %s\n", runs[i].c->name,
+              w->valuestring);
+  }
+}
+
+int catana_cli_droppers(int argc, char **argv) {
+  const catana_cli_command_text *text = &catana_cli_droppers_text;
+  catana_cli_option opts[] = {{"--json", NULL, 0, NULL},
+                              {"--csv", "DIR", 0, NULL},
+                              {"--method", "exact|modal", 0, NULL},
+                              {"--modes", "N", 0, NULL}};
+  const char *path = NULL;
+  int st = catana_cli_parse_options(text, argc, argv, opts, 4, &path);
+  if (st >= 0)
+    return st;
+  catana_method method = CATANA_METHOD_EXACT;
+  if (opts[2].given) {
+    int m = catana_cli_parse_choice(text, "--method", opts[2].value,
+                                    method_names, 2, &st);
+    if (m < 0)
+      return st;
+    method = m == 1 ? CATANA_METHOD_MODAL : CATANA_METHOD_EXACT;
+  }
+  size_t modes = 0;
+  if (opts[3].given &&
+      catana_cli_parse_count(text, "--modes", opts[3].value, 1,
+                             CATANA_MODES_MAX, &modes))
+    return CATANA_EXIT_USAGE;
+
+  catana_cli_cases cases;
+  st = catana_cli_load_cases(path, 1, &cases);
+  if (st)
+    return st;
+  run runs[CATANA_CLI_MAX_CASES];
+  memset(runs, 0, sizeof runs);
+  catana_cli_text out = {0};
+  for (size_t i = 0; i < cases.count && !st; ++i) {
+    runs[i].c = cases.cases[i];
+    catana_case_design_input(runs[i].c, &runs[i].in);
+    st = apply_overrides(text, &runs[i], &opts[2], &opts[3], method, modes);
+  }
+  for (size_t i = 0; i < cases.count && !st; ++i) {
+    st = catana_cli_solve("droppers", runs[i].c, &runs[i].in, &runs[i].r);
+    if (!st && !collect_warnings(&runs[i])) {
+      catana_cli_error("droppers: out of memory");
+      st = CATANA_EXIT_FAILURE;
+    }
+  }
+  if (!st && !build_output(runs, cases.count, opts[0].given, cases.is_default,
+                           &out)) {
+    catana_cli_error("droppers: out of memory while formatting the output");
+    st = CATANA_EXIT_FAILURE;
+  }
+  if (!st && opts[1].given)
+    st = write_csv(opts[1].value, runs, cases.count, cases.is_default);
+  if (!st) {
+    print_warnings(runs, cases.count);
+    st = catana_cli_text_write(&out, stdout);
+  }
+  for (size_t i = 0; i < cases.count; ++i) {
+    catana_design_result_free(runs[i].r);
+    cJSON_Delete(runs[i].warnings);
+  }
+  catana_cli_text_free(&out);
+  catana_cli_cases_free(&cases);
+  return st;
+}

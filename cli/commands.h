@@ -1,0 +1,16 @@
+/* catana CLI: the commands.  Each takes the words after its name and
+ * returns the exit status (0 success, 1 numerical failure, 2 bad input). */
+#ifndef CATANA_CLI_COMMANDS_H
+#define CATANA_CLI_COMMANDS_H
+
+#include "cli_util.h"
+
+int catana_cli_droppers(int argc, char **argv);
+int catana_cli_modes(int argc, char **argv);
+int catana_cli_convergence(int argc, char **argv);
+
+extern const catana_cli_command_text catana_cli_droppers_text;
+extern const catana_cli_command_text catana_cli_modes_text;
+extern const catana_cli_command_text catana_cli_convergence_text;
+
+#endif

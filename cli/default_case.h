@@ -1,0 +1,33 @@
+/* catana CLI: the embedded default case, the seed benchmark (method.md
+ * section 3, seed Tables 2 and 3), in both steady-arm models so that a first
+ * run shows both groups of seed Table 4.  The texts are case files, read by
+ * the same reader as any file; examples/seed_rigid.json and
+ * examples/seed_flexible.json hold the same text. */
+#ifndef CATANA_CLI_DEFAULT_CASE_H
+#define CATANA_CLI_DEFAULT_CASE_H
+
+#include <stddef.h>
+
+#include "case_file.h"
+
+typedef enum { CATANA_DEFAULT_RIGID, CATANA_DEFAULT_FLEXIBLE } catana_default_which;
+#define CATANA_DEFAULT_CASE_COUNT 2
+
+/* The JSON text of the default case `which`; its source name for messages. */
+const char *catana_default_case_text(catana_default_which which);
+const char *catana_default_case_source(catana_default_which which);
+
+/* Parse default case `which` (see catana_case_parse_text). */
+int catana_default_case_read(catana_default_which which, catana_case **out,
+                             catana_error *err);
+
+/* Seed Table 4, for reference columns (method.md section 3). */
+#define CATANA_SEED_DROPPER_COUNT 9
+/* The seed's CatAna forces, N (first five printed, mirrored): the flexible
+ * steady arm group. */
+extern const double catana_seed_catana_force_N[CATANA_SEED_DROPPER_COUNT];
+/* First-dropper band of the FEM programs (rigid steady arm group), N. */
+#define CATANA_SEED_FEM_D1_MIN_N 155.0
+#define CATANA_SEED_FEM_D1_MAX_N 172.0
+
+#endif

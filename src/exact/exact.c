@@ -1,0 +1,307 @@
+/* Exact static solution of a tensioned beam under a uniform weight and point
+ * forces (method.md section 5):
+ *
+ *   y = c1 + c2 x + c3 e^{-kx} + c4 e^{-k(l-x)} + w x (x - l) / (2P)
+ *       + sum_j F_j g(x - x_j),    g(r) = -(|r| + e^{-k|r|}/k) / (2P).
+ *
+ * g is the free-space fundamental solution of EI y'''' - P y'' = delta: y,
+ * y', y'' are continuous across a force and EI y''' jumps by it.  Only four
+ * unknowns remain, whatever the number of forces, and every term is bounded
+ * for any k l.  The end conditions give a 4x4 system for c1..c4. */
+#include "exact/exact_impl.h"
+
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/error.h"
+
+void catana_exact_basis(double k, double l, double x, int d, double out[4]) {
+  double e0 = exp(-k * x), e1 = exp(-k * (l - x));
+  double kd = 1.0;
+  for (int i = 0; i < d; i++)
+    kd *= k;
+  out[0] = d == 0 ? 1.0 : 0.0;
+  out[1] = d == 0 ? x : (d == 1 ? 1.0 : 0.0);
+  out[2] = (d % 2 ? -kd : kd) * e0;
+  out[3] = kd * e1;
+}
+
+static double sgn(double r) { return r > 0.0 ? 1.0 : (r < 0.0 ? -1.0 : 0.0); }
+
+double catana_exact_green_free(double k, double P, double r, int d) {
+  double a = fabs(r), e = exp(-k * a);
+  switch (d) {
+  case 0:
+    return -(a + e / k) / (2.0 * P);
+  case 1:
+    return -sgn(r) * (-expm1(-k * a)) / (2.0 * P);
+  case 2:
+    return -k * e / (2.0 * P);
+  default:
+    return k * k * sgn(r) * e / (2.0 * P);
+  }
+}
+
+double catana_exact_load_term(const catana_span *span, double k,
+                              const catana_loads *loads, double x, int d) {
+  double P = span->beam.tension_N, l = span->beam.length_m;
+  double w = loads ? loads->weight_N_m : 0.0;
+  double v = 0.0;
+  /* particular part of the weight: y'' = w / P */
+  if (d == 0)
+    v = w * x * (x - l) / (2.0 * P);
+  else if (d == 1)
+    v = w * (2.0 * x - l) / (2.0 * P);
+  else if (d == 2)
+    v = w / P;
+  if (loads)
+    for (size_t j = 0; j < loads->count; j++)
+      v += loads->force_N[j] *
+           catana_exact_green_free(k, P, x - loads->position_m[j], d);
+  return v;
+}
+
+/* The two rows of one end: coefficients of c1..c4 and the part of the right
+ * side that does not depend on the loads.  side: 0 left, 1 right. */
+static void end_rows(const catana_span *s, double k, int side, double (*row)[4],
+                     double base[2]) {
+  const catana_end *e = side ? &s->right : &s->left;
+  double l = s->beam.length_m, x = side ? l : 0.0;
+  double EI = s->beam.bending_stiffness_Nm2, P = s->beam.tension_N;
+  double sign = side ? -1.0 : 1.0;
+  double b[4][4];
+  for (int d = 0; d < 4; d++)
+    catana_exact_basis(k, l, x, d, b[d]);
+  /* vertical: FIXED y = h;  SPRING S = sign (F0 - k_s (y - h)) */
+  if (e->vertical == CATANA_VERTICAL_FIXED) {
+    memcpy(row[0], b[0], sizeof b[0]);
+    base[0] = e->height_m;
+  } else {
+    for (int i = 0; i < 4; i++)
+      row[0][i] = EI * b[3][i] - P * b[1][i] + sign * e->stiffness_N_m * b[0][i];
+    base[0] = sign * (e->force_N + e->stiffness_N_m * e->height_m);
+  }
+  /* rotation: FREE y'' = 0; FIXED y' = 0; SPRING EI y'' - sign kr y' = 0 */
+  if (e->rotation == CATANA_ROTATION_FIXED) {
+    memcpy(row[1], b[1], sizeof b[1]);
+  } else {
+    double kr = e->rotation == CATANA_ROTATION_SPRING
+                    ? e->rotational_stiffness_Nm_rad
+                    : 0.0;
+    for (int i = 0; i < 4; i++)
+      row[1][i] = EI * b[2][i] - sign * kr * b[1][i];
+  }
+  base[1] = 0.0;
+}
+
+/* The load part of the same rows, to be subtracted from the right side. */
+static void end_load(const catana_span *s, double k, int side,
+                     const catana_loads *loads, double out[2]) {
+  const catana_end *e = side ? &s->right : &s->left;
+  double l = s->beam.length_m, x = side ? l : 0.0;
+  double EI = s->beam.bending_stiffness_Nm2, P = s->beam.tension_N;
+  double sign = side ? -1.0 : 1.0;
+  double L[4];
+  for (int d = 0; d < 4; d++)
+    L[d] = catana_exact_load_term(s, k, loads, x, d);
+  if (e->vertical == CATANA_VERTICAL_FIXED)
+    out[0] = L[0];
+  else
+    out[0] = EI * L[3] - P * L[1] + sign * e->stiffness_N_m * L[0];
+  if (e->rotation == CATANA_ROTATION_FIXED) {
+    out[1] = L[1];
+  } else {
+    double kr = e->rotation == CATANA_ROTATION_SPRING
+                    ? e->rotational_stiffness_Nm_rad
+                    : 0.0;
+    out[1] = EI * L[2] - sign * kr * L[1];
+  }
+}
+
+int catana_exact_bc_factor(const catana_span *span, catana_exact_bc *bc,
+                           catana_error *err) {
+  int st = catana_span_check(span, err);
+  if (st)
+    return st;
+  if (catana_span_has_rigid_mode(span))
+    return catana_fail(err, CATANA_ESINGULAR,
+                       "both ends are vertical springs of zero stiffness: the "
+                       "span is free to translate and has no unique static "
+                       "solution (the design solver fixes it with the targets)");
+  bc->span = *span;
+  bc->k = catana_span_static_wavenumber(span);
+  double row[4][4], base[2];
+  end_rows(span, bc->k, 0, &row[0], base);
+  end_rows(span, bc->k, 1, &row[2], base);
+  double anorm = 0.0;
+  for (int i = 0; i < 4; i++) {
+    double m = 0.0;
+    for (int j = 0; j < 4; j++)
+      m = fmax(m, fabs(row[i][j]));
+    bc->row_scale[i] = m > 0.0 ? 1.0 / m : 1.0;
+    double rs = 0.0;
+    for (int j = 0; j < 4; j++) {
+      bc->lu[4 * i + j] = row[i][j] * bc->row_scale[i];
+      rs += fabs(bc->lu[4 * i + j]);
+    }
+    anorm = fmax(anorm, rs);
+  }
+  lapack_int ipiv[4];
+  lapack_int info = LAPACKE_dgetrf(LAPACK_ROW_MAJOR, 4, 4, bc->lu, 4, ipiv);
+  double rcond = 0.0;
+  if (info == 0)
+    LAPACKE_dgecon(LAPACK_ROW_MAJOR, 'I', 4, bc->lu, 4, anorm, &rcond);
+  if (info != 0 || !(rcond > 1e-14))
+    return catana_fail(err, CATANA_ESINGULAR,
+                       "the end conditions do not determine the static shape "
+                       "(reciprocal condition %.3g)",
+                       rcond);
+  for (int i = 0; i < 4; i++)
+    bc->ipiv[i] = (int)ipiv[i];
+  return CATANA_OK;
+}
+
+void catana_exact_bc_coef(const catana_exact_bc *bc, const catana_loads *loads,
+                          double coef[4]) {
+  double row[4][4], base[4], ld[4];
+  end_rows(&bc->span, bc->k, 0, &row[0], base);
+  end_rows(&bc->span, bc->k, 1, &row[2], base + 2);
+  end_load(&bc->span, bc->k, 0, loads, ld);
+  end_load(&bc->span, bc->k, 1, loads, ld + 2);
+  double rhs[4];
+  for (int i = 0; i < 4; i++)
+    rhs[i] = (base[i] - ld[i]) * bc->row_scale[i];
+  lapack_int ipiv[4];
+  for (int i = 0; i < 4; i++)
+    ipiv[i] = bc->ipiv[i];
+  LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', 4, 1, bc->lu, 4, ipiv, rhs, 1);
+  memcpy(coef, rhs, sizeof rhs);
+}
+
+catana_deflection *catana_deflection_new(const catana_span *span,
+                                         const catana_loads *loads,
+                                         catana_deflection_kind kind) {
+  catana_deflection *d = calloc(1, sizeof *d);
+  if (!d)
+    return NULL;
+  d->kind = kind;
+  d->span = *span;
+  d->k = catana_span_static_wavenumber(span);
+  d->weight_N_m = loads ? loads->weight_N_m : 0.0;
+  d->count = loads ? loads->count : 0;
+  if (d->count) {
+    d->position_m = malloc(d->count * sizeof *d->position_m);
+    d->force_N = malloc(d->count * sizeof *d->force_N);
+    if (!d->position_m || !d->force_N) {
+      catana_deflection_free(d);
+      return NULL;
+    }
+    memcpy(d->position_m, loads->position_m, d->count * sizeof(double));
+    memcpy(d->force_N, loads->force_N, d->count * sizeof(double));
+  }
+  return d;
+}
+
+int catana_loads_check(const catana_span *span, const catana_loads *loads,
+                       catana_error *err) {
+  if (!loads)
+    return catana_fail(err, CATANA_EINVAL, "loads: NULL pointer");
+  if (!isfinite(loads->weight_N_m))
+    return catana_fail(err, CATANA_EINVAL, "loads.weight_N_m: %g is not finite",
+                       loads->weight_N_m);
+  if (loads->count && (!loads->position_m || !loads->force_N))
+    return catana_fail(err, CATANA_EINVAL,
+                       "loads: %zu point forces but NULL arrays", loads->count);
+  double l = span->beam.length_m;
+  for (size_t j = 0; j < loads->count; j++) {
+    double x = loads->position_m[j];
+    if (!(x > 0.0 && x < l))
+      return catana_fail(err, CATANA_EINVAL,
+                         "loads.position_m[%zu]: %g is outside the span (0, %g)",
+                         j, x, l);
+    if (!isfinite(loads->force_N[j]))
+      return catana_fail(err, CATANA_EINVAL,
+                         "loads.force_N[%zu]: %g is not finite", j,
+                         loads->force_N[j]);
+  }
+  return CATANA_OK;
+}
+
+int catana_exact_solve(const catana_span *span, const catana_loads *loads,
+                       catana_deflection **out, catana_error *err) {
+  if (!out)
+    return catana_fail(err, CATANA_EINVAL, "out: NULL pointer");
+  *out = NULL;
+  catana_exact_bc bc;
+  int st = catana_exact_bc_factor(span, &bc, err);
+  if (st)
+    return st;
+  if ((st = catana_loads_check(span, loads, err)))
+    return st;
+  catana_deflection *d = catana_deflection_new(span, loads, CATANA_DEFLECTION_EXACT);
+  if (!d)
+    return catana_fail(err, CATANA_ENOMEM, "out of memory for %zu loads",
+                       loads->count);
+  catana_exact_bc_coef(&bc, loads, d->coef);
+  *out = d;
+  return CATANA_OK;
+}
+
+static double exact_value(const catana_deflection *d, double x, int deriv) {
+  double b[4];
+  catana_exact_basis(d->k, d->span.beam.length_m, x, deriv, b);
+  double v = 0.0;
+  for (int i = 0; i < 4; i++)
+    v += d->coef[i] * b[i];
+  catana_loads ld = {d->weight_N_m, d->count, d->position_m, d->force_N};
+  return v + catana_exact_load_term(&d->span, d->k, &ld, x, deriv);
+}
+
+double catana_deflection_eval(const catana_deflection *d, double x_m,
+                              int derivative) {
+  if (d->kind == CATANA_DEFLECTION_EXACT)
+    return exact_value(d, x_m, derivative) + (derivative ? 0.0 : d->shift_m);
+  /* MODAL: static lift (homogeneous exact part) plus the modal series */
+  double b[4], v = 0.0;
+  catana_exact_basis(d->k, d->span.beam.length_m, x_m, derivative, b);
+  for (int i = 0; i < 4; i++)
+    v += d->coef[i] * b[i];
+  for (size_t i = 0; i < d->mode_count; i++)
+    if (d->q[i] != 0.0)
+      v += d->q[i] * catana_modes_shape(d->modes, i, x_m, derivative);
+  return v + (derivative ? 0.0 : d->shift_m);
+}
+
+void catana_deflection_set_shift(catana_deflection *d, double shift_m) {
+  d->shift_m = shift_m;
+}
+
+int catana_deflection_end_forces(const catana_deflection *d, double *left_N,
+                                 double *right_N, catana_error *err) {
+  if (!d || d->kind != CATANA_DEFLECTION_EXACT)
+    return catana_fail(err, CATANA_EINVAL,
+                       "end forces need an exact solution: the modal series of "
+                       "y''' does not converge at the ends");
+  double EI = d->span.beam.bending_stiffness_Nm2, P = d->span.beam.tension_N;
+  double l = d->span.beam.length_m;
+  /* S = EI y''' - P y' is the upward force of the left support; the right
+   * support pushes up with -S(l). */
+  double s0 = EI * exact_value(d, 0.0, 3) - P * exact_value(d, 0.0, 1);
+  double sl = EI * exact_value(d, l, 3) - P * exact_value(d, l, 1);
+  if (left_N)
+    *left_N = s0;
+  if (right_N)
+    *right_N = -sl;
+  return CATANA_OK;
+}
+
+void catana_deflection_free(catana_deflection *d) {
+  if (!d)
+    return;
+  free(d->position_m);
+  free(d->force_N);
+  free(d->q);
+  free(d);
+}

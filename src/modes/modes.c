@@ -1,0 +1,436 @@
+/* Natural frequencies and mode shapes of a span (seed Eq. 5-11).
+ *
+ * Roots of det CM(w) are isolated with the Wittrick-Williams count J(w)
+ * (count.c): probes between consecutive pinned-pinned frequencies, bisected
+ * on J wherever an interval holds more than one root, give for every mode
+ * an interval where J jumps by exactly one, so no mode is missed or found
+ * twice.  Each root is then refined with Brent's method on the row-scaled
+ * det CM (continuous, zero only at roots), or by bisection on J where det
+ * shows no sign change.  The shape is the null vector of CM(w_n) by SVD,
+ * not A = 1 as seed Eq. 9-10 (which fails for pinned ends, A = B = 0). */
+#include "modes/modes_impl.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+#include <lapacke.h>
+
+#include "core/error.h"
+
+static const double PI = 3.14159265358979323846;
+
+struct catana_modes {
+  catana_span span;
+  size_t count;
+  int rigid;                 /* mode 0 is the rigid translation */
+  double *omega;             /* rad/s, ascending */
+  catana_modes_basis *basis; /* per mode, on [0, l] */
+  double *coef;              /* 4 per mode: E1, E2, S, C */
+};
+
+void catana_modes_free(catana_modes *modes) {
+  if (!modes)
+    return;
+  free(modes->omega);
+  free(modes->basis);
+  free(modes->coef);
+  free(modes);
+}
+
+/* ---- root finding ------------------------------------------------------ */
+
+typedef struct {
+  const catana_span *span;
+} det_ctx;
+
+typedef struct {
+  const catana_span *span;
+  size_t count;
+  int rigid;
+  int max_iter;
+  gsl_root_fsolver *solver;
+  det_ctx ctx;
+  catana_error *err;
+} finder;
+
+static int count_at(finder *f, double w, size_t *J) {
+  if (w <= 0.0) {
+    *J = 0;
+    return CATANA_OK;
+  }
+  return catana_modes_count_core(f->span, w, J, f->err);
+}
+
+static double det_fn(double w, void *params) {
+  return catana_modes_char_det(((const det_ctx *)params)->span, w);
+}
+
+static double det_at(finder *f, double w) { return det_fn(w, &f->ctx); }
+
+static int no_convergence(finder *f, size_t j, double lo, double hi) {
+  return catana_fail(f->err, CATANA_ENOCONV,
+                     "mode %zu: not converged in %d iterations between "
+                     "omega = %.17g and %.17g rad/s",
+                     j, f->max_iter, lo, hi);
+}
+
+/* Bisection on J: halves (lo, hi) keeping root j inside. */
+static int bisect_on_count(finder *f, size_t j, double *lo, double *hi,
+                           int *moved_lo) {
+  double mid = 0.5 * (*lo + *hi);
+  size_t J;
+  int st = count_at(f, mid, &J);
+  if (st)
+    return st;
+  *moved_lo = J <= j;
+  if (*moved_lo)
+    *lo = mid;
+  else
+    *hi = mid;
+  return CATANA_OK;
+}
+
+/* Root j in (lo, hi), where J(lo) = j and J(hi) = j + 1. */
+static int refine(finder *f, size_t j, double lo, double hi, double *root) {
+  int it = 0, moved_lo, st;
+  while (lo == 0.0 && f->rigid) { /* det CM(0) = 0 there: start above 0 */
+    if (++it > f->max_iter)
+      return no_convergence(f, j, lo, hi);
+    if ((st = bisect_on_count(f, j, &lo, &hi, &moved_lo)))
+      return st;
+  }
+  double flo = det_at(f, lo), fhi = det_at(f, hi);
+  while (!(flo * fhi < 0.0)) { /* no sign change: bisect on J until one */
+    if (flo == 0.0) {
+      *root = lo;
+      return CATANA_OK;
+    }
+    if (hi - lo <= 4.0 * DBL_EPSILON * hi) {
+      *root = 0.5 * (lo + hi);
+      return CATANA_OK;
+    }
+    if (++it > f->max_iter)
+      return no_convergence(f, j, lo, hi);
+    if ((st = bisect_on_count(f, j, &lo, &hi, &moved_lo)))
+      return st;
+    if (moved_lo)
+      flo = det_at(f, lo);
+    else
+      fhi = det_at(f, hi);
+  }
+  gsl_function F = {det_fn, &f->ctx};
+  if (gsl_root_fsolver_set(f->solver, &F, lo, hi) != GSL_SUCCESS)
+    return no_convergence(f, j, lo, hi);
+  for (;;) {
+    if (++it > f->max_iter)
+      return no_convergence(f, j, lo, hi);
+    if (gsl_root_fsolver_iterate(f->solver) != GSL_SUCCESS)
+      return no_convergence(f, j, lo, hi);
+    double a = gsl_root_fsolver_x_lower(f->solver);
+    double b = gsl_root_fsolver_x_upper(f->solver);
+    if (gsl_root_test_interval(a, b, 0.0, 4.0 * DBL_EPSILON) == GSL_SUCCESS)
+      break;
+  }
+  *root = gsl_root_fsolver_root(f->solver);
+  return CATANA_OK;
+}
+
+/* Known (w, J) points inside one probe interval, ascending in w. */
+#define POINTS_MAX 256
+typedef struct {
+  size_t n;
+  double w[POINTS_MAX];
+  size_t J[POINTS_MAX];
+} point_set;
+
+static int point_insert(point_set *ps, double w, size_t J) {
+  if (ps->n == POINTS_MAX)
+    return -1;
+  size_t i = ps->n++;
+  for (; i > 0 && ps->w[i - 1] > w; --i) {
+    ps->w[i] = ps->w[i - 1];
+    ps->J[i] = ps->J[i - 1];
+  }
+  ps->w[i] = w;
+  ps->J[i] = J;
+  return 0;
+}
+
+/* The tightest known bracket of root j: (last w with J <= j, first w with
+ * J > j).  0 when it isolates root j alone. */
+static int point_bracket(const point_set *ps, size_t j, size_t *il,
+                         size_t *ih) {
+  size_t lo = 0, hi = ps->n - 1;
+  for (size_t i = 0; i < ps->n; ++i)
+    if (ps->J[i] <= j)
+      lo = i;
+  for (size_t i = ps->n; i-- > 0;)
+    if (ps->J[i] > j)
+      hi = i;
+  *il = lo;
+  *ih = hi;
+  return ps->J[lo] == j && ps->J[hi] == j + 1 ? 0 : 1;
+}
+
+/* Roots jlo .. min(jhi, count) - 1, all in (lo, hi). */
+static int roots_in(finder *f, double lo, size_t jlo, double hi, size_t jhi,
+                    double *omega) {
+  point_set ps = {0, {0}, {0}};
+  point_insert(&ps, lo, jlo);
+  point_insert(&ps, hi, jhi);
+  size_t jend = jhi < f->count ? jhi : f->count;
+  for (size_t j = jlo; j < jend; ++j) {
+    size_t il, ih;
+    int it = 0;
+    while (point_bracket(&ps, j, &il, &ih)) {
+      double wl = ps.w[il], wh = ps.w[ih], mid = 0.5 * (wl + wh);
+      if (++it > f->max_iter || !(wl < mid && mid < wh))
+        return no_convergence(f, j, wl, wh);
+      size_t J;
+      int st = count_at(f, mid, &J);
+      if (st)
+        return st;
+      if (point_insert(&ps, mid, J))
+        return no_convergence(f, j, wl, wh);
+    }
+    int st = refine(f, j, ps.w[il], ps.w[ih], &omega[j]);
+    if (st)
+      return st;
+  }
+  return CATANA_OK;
+}
+
+/* Pinned-pinned frequency n (method.md section 4): the probes' guide. */
+static double pinned_omega(const catana_beam *beam, double n) {
+  double k = n * PI / beam->length_m;
+  return k * sqrt((beam->bending_stiffness_Nm2 * k * k + beam->tension_N) /
+                  beam->mass_kg_m);
+}
+
+/* Walks up in frequency with probes midway between pinned-pinned
+ * frequencies until `count` roots are isolated and refined. */
+static int find_frequencies(finder *f, double *omega) {
+  const catana_beam *beam = &f->span->beam;
+  double lo = 0.0;
+  size_t jlo = (size_t)f->rigid; /* J(0+): the rigid mode only */
+  for (double n = 1.0; jlo < f->count; n += 1.0) {
+    double hi = 0.5 * (pinned_omega(beam, n) + pinned_omega(beam, n + 1.0));
+    size_t jhi;
+    int st = count_at(f, hi, &jhi);
+    if (st)
+      return st;
+    if (jhi < jlo)
+      return no_convergence(f, jlo, lo, hi);
+    if (jhi > jlo && (st = roots_in(f, lo, jlo, hi, jhi, omega)))
+      return st;
+    lo = hi;
+    jlo = jhi;
+  }
+  return CATANA_OK;
+}
+
+/* ---- mode shapes ------------------------------------------------------- */
+
+/* Right singular vector of the smallest singular value of the scaled CM. */
+static int null_vector(const catana_span *span, double w, double c[4],
+                       catana_error *err) {
+  double cm[16], a[16], s[4], vt[16], u[1], work[256];
+  catana_modes_char_matrix(span, w, cm);
+  for (int i = 0; i < 4; ++i) /* column-major for LAPACK: no copies */
+    for (int j = 0; j < 4; ++j)
+      a[i + 4 * j] = cm[4 * i + j];
+  lapack_int info = LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'N', 'A', 4, 4, a,
+                                        4, s, u, 1, vt, 4, work, 256);
+  if (info != 0)
+    return catana_fail(err, CATANA_ENOCONV,
+                       "omega = %.17g rad/s: SVD of the characteristic "
+                       "matrix failed (info %d)",
+                       w, (int)info);
+  if (!(s[3] <= 1e-8 * s[0]))
+    return catana_fail(err, CATANA_ENOCONV,
+                       "omega = %.17g rad/s: characteristic matrix not "
+                       "singular (singular values %g / %g)",
+                       w, s[3], s[0]);
+  for (int j = 0; j < 4; ++j)
+    c[j] = vt[3 + 4 * j];
+  return CATANA_OK;
+}
+
+static double norm2_of(const catana_modes_basis *bs, const double c[4]) {
+  double g[16], n2 = 0.0;
+  catana_modes_basis_gram(bs, g);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      n2 += c[i] * g[4 * i + j] * c[j];
+  return n2;
+}
+
+/* Scale to int phi^2 = l/2; sign: the first of phi(0), phi'(0), phi''(0),
+ * phi'''(0) that is not zero relative to its scale (the coefficients times
+ * the largest size of each basis function's derivative) is positive. */
+static int normalise(const catana_modes_basis *bs, double c[4], double w,
+                     catana_error *err) {
+  double n2 = norm2_of(bs, c);
+  if (!(n2 > 0.0) || !isfinite(n2))
+    return catana_fail(err, CATANA_ENOCONV,
+                       "omega = %.17g rad/s: mode shape has norm %g", w, n2);
+  double f = sqrt(0.5 * bs->len / n2);
+  for (int i = 0; i < 4; ++i)
+    c[i] *= f;
+  double ak = 1.0, bk = 1.0, sk = 1.0;
+  for (int k = 0; k < 4; ++k) {
+    double v[4];
+    catana_modes_basis_eval(bs, 0.0, k, v);
+    double val = c[0] * v[0] + c[1] * v[1] + c[2] * v[2] + c[3] * v[3];
+    double scale = (fabs(c[0]) + fabs(c[1])) * ak + fabs(c[2]) * sk +
+                   fabs(c[3]) * bk;
+    if (fabs(val) > 1e-10 * scale) {
+      if (val < 0.0)
+        for (int i = 0; i < 4; ++i)
+          c[i] = -c[i];
+      break;
+    }
+    ak *= bs->a;
+    sk = k == 0 ? bs->ib : sk * bs->b;
+    bk *= bs->b;
+  }
+  return CATANA_OK;
+}
+
+/* ---- the public entry points ------------------------------------------- */
+
+static int check_args(const catana_span *span, size_t count,
+                      catana_modes **out, catana_error *err) {
+  if (!out)
+    return catana_fail(err, CATANA_EINVAL, "out: NULL pointer");
+  *out = NULL;
+  int st = catana_span_check(span, err);
+  if (st)
+    return st;
+  if (count == 0 || count > CATANA_MODES_MAX)
+    return catana_fail(err, CATANA_EINVAL,
+                       "count: %zu modes requested; expected 1 to %d", count,
+                       CATANA_MODES_MAX);
+  return CATANA_OK;
+}
+
+static catana_modes *modes_alloc(const catana_span *span, size_t count,
+                                 void *(*alloc)(size_t, size_t)) {
+  catana_modes *md = alloc(1, sizeof *md);
+  if (!md)
+    return NULL;
+  md->span = *span;
+  md->count = count;
+  md->omega = alloc(count, sizeof *md->omega);
+  md->basis = alloc(count, sizeof *md->basis);
+  md->coef = alloc(4 * count, sizeof *md->coef);
+  if (!md->omega || !md->basis || !md->coef) {
+    catana_modes_free(md);
+    return NULL;
+  }
+  return md;
+}
+
+static int shapes(catana_modes *md, catana_error *err) {
+  const catana_beam *beam = &md->span.beam;
+  for (size_t i = 0; i < md->count; ++i) {
+    catana_modes_basis *bs = &md->basis[i];
+    double *c = md->coef + 4 * i;
+    catana_modes_basis_set(beam, beam->length_m, md->omega[i], bs);
+    if (i == 0 && md->rigid) { /* w = 0: C = cos(0 x) = 1 */
+      c[0] = c[1] = c[2] = 0.0;
+      c[3] = sqrt(0.5);
+      continue;
+    }
+    int st = null_vector(&md->span, md->omega[i], c, err);
+    if (st)
+      return st;
+    if ((st = normalise(bs, c, md->omega[i], err)))
+      return st;
+  }
+  return CATANA_OK;
+}
+
+int catana_modes_compute_with(const catana_span *span, size_t count,
+                              const catana_modes_options *opts,
+                              catana_modes **out, catana_error *err) {
+  int st = check_args(span, count, out, err);
+  if (st)
+    return st;
+  void *(*alloc)(size_t, size_t) = opts && opts->alloc ? opts->alloc : calloc;
+  catana_modes *md = modes_alloc(span, count, alloc);
+  if (!md)
+    return catana_fail(err, CATANA_ENOMEM,
+                       "count: no memory for %zu modes", count);
+  md->rigid = catana_span_has_rigid_mode(span);
+  /* Every GSL call here is set up so that it cannot raise a GSL error
+   * (brackets straddle a sign change, det is finite), except an allocation
+   * failure in gsl_root_fsolver_alloc: that reaches the application's GSL
+   * error handler first (the library leaves that global alone). */
+  gsl_root_fsolver *solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  if (!solver) {
+    catana_modes_free(md);
+    return catana_fail(err, CATANA_ENOMEM, "no memory for the root solver");
+  }
+  finder f = {&md->span, count, md->rigid,
+              opts ? opts->max_iterations : CATANA_MODES_DEFAULT_ITERATIONS,
+              solver, {&md->span}, err};
+  if (md->rigid)
+    md->omega[0] = 0.0;
+  st = find_frequencies(&f, md->omega);
+  gsl_root_fsolver_free(solver);
+  if (!st)
+    st = shapes(md, err);
+  if (st) {
+    catana_modes_free(md);
+    return st;
+  }
+  *out = md;
+  return CATANA_OK;
+}
+
+int catana_modes_compute(const catana_span *span, size_t count,
+                         catana_modes **out, catana_error *err) {
+  return catana_modes_compute_with(span, count, NULL, out, err);
+}
+
+size_t catana_modes_count(const catana_modes *modes) {
+  return modes ? modes->count : 0;
+}
+
+double catana_modes_omega(const catana_modes *modes, size_t i) {
+  return modes && i < modes->count ? modes->omega[i] : NAN;
+}
+
+int catana_modes_is_rigid(const catana_modes *modes, size_t i) {
+  return modes && i == 0 && modes->rigid;
+}
+
+double catana_modes_shape(const catana_modes *modes, size_t i, double x_m,
+                          int derivative) {
+  if (!modes || i >= modes->count || derivative < 0 || derivative > 3 ||
+      !(x_m >= 0.0 && x_m <= modes->span.beam.length_m))
+    return NAN;
+  double v[4];
+  const double *c = modes->coef + 4 * i;
+  catana_modes_basis_eval(&modes->basis[i], x_m, derivative, v);
+  return c[0] * v[0] + c[1] * v[1] + c[2] * v[2] + c[3] * v[3];
+}
+
+double catana_modes_shape_integral(const catana_modes *modes, size_t i) {
+  if (!modes || i >= modes->count)
+    return NAN;
+  double q[4];
+  const double *c = modes->coef + 4 * i;
+  catana_modes_basis_integrals(&modes->basis[i], q);
+  return c[0] * q[0] + c[1] * q[1] + c[2] * q[2] + c[3] * q[3];
+}
+
+double catana_modes_shape_norm2(const catana_modes *modes, size_t i) {
+  if (!modes || i >= modes->count)
+    return NAN;
+  return norm2_of(&modes->basis[i], modes->coef + 4 * i);
+}

@@ -1,0 +1,110 @@
+#!/usr/bin/env bash
+# catana's refusals: every tests/data/bad_*.json with the exit status and the
+# message fragment listed in tests/data/bad_cases.txt, then bad commands and
+# options.  On every error stdout must stay empty (no partial output).
+# usage: bash cli_errors.sh PATH-TO-CATANA SOURCE-DIR
+set -u
+catana=$1
+src=$2
+data=$src/tests/data
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+
+fail() {
+  echo "FAIL: $*" >&2
+  failures=$((failures + 1))
+}
+
+# expect STATUS FRAGMENT ARGS...: run catana ARGS, check the exit status, that
+# stderr holds FRAGMENT and that stdout is empty.
+expect() {
+  local want=$1 fragment=$2
+  shift 2
+  "$catana" "$@" >"$tmp/out" 2>"$tmp/err"
+  local got=$?
+  if [ "$got" -ne "$want" ]; then
+    fail "catana $*: exit status $got, want $want; stderr: $(cat "$tmp/err")"
+  elif ! grep -qF -- "$fragment" "$tmp/err"; then
+    fail "catana $*: stderr lacks '$fragment': $(cat "$tmp/err")"
+  elif [ -s "$tmp/out" ]; then
+    fail "catana $*: wrote to stdout on error: $(head -c 200 "$tmp/out")"
+  fi
+}
+
+# Every bad file is listed, and every listed file exists.
+listed=0
+while IFS='|' read -r file status fragment; do
+  case $file in '' | '#'*) continue ;; esac
+  listed=$((listed + 1))
+  if [ ! -f "$data/$file" ]; then
+    fail "$file is listed in bad_cases.txt but missing"
+    continue
+  fi
+  # the message names the file as given on the command line
+  expect "$status" "$data/$file: " droppers "$data/$file"
+  expect "$status" "$fragment" droppers "$data/$file"
+  expect "$status" "$fragment" droppers --json "$data/$file"
+  if [ "$status" -eq 2 ]; then
+    expect 2 "$fragment" modes "$data/$file"
+    expect 2 "$fragment" convergence "$data/$file"
+  fi
+done <"$data/bad_cases.txt"
+for f in "$data"/bad_*.json; do
+  grep -q "^$(basename "$f")|" "$data/bad_cases.txt" ||
+    fail "$(basename "$f") has no line in bad_cases.txt"
+done
+[ "$listed" -ge 20 ] || fail "only $listed cases in bad_cases.txt"
+
+# A --csv directory is not touched when the case is bad.
+expect 2 "outside the span" droppers --csv "$tmp/csv-bad" "$data/bad_outside_span.json"
+[ -e "$tmp/csv-bad" ] && fail "--csv created its directory for a bad case"
+
+# Commands.
+expect 2 "no command given"
+expect 2 "unknown command 'frobnicate'" frobnicate
+expect 2 "did you mean 'droppers'?" dropers
+expect 2 "usage: catana COMMAND" frobnicate
+expect 2 "unknown option '--bogus'" --bogus
+expect 2 "unknown command 'nosuch'" help nosuch
+
+# Options.
+expect 2 "unknown option '--jsn' (did you mean '--json'?)" droppers --jsn
+expect 2 "usage: catana droppers" droppers --jsn
+expect 2 "option '--method': 'fast' is not allowed; expected exact or modal" droppers --method fast
+expect 2 "did you mean 'modal'?" droppers --method modl
+expect 2 "option '--method' needs a value" droppers --method
+expect 2 "option '--modes': 'abc' is not allowed" droppers --method modal --modes abc
+expect 2 "option '--modes': '0' is not allowed" droppers --method modal --modes 0
+expect 2 "option '--modes': '100001' is not allowed" droppers --method modal --modes 100001
+expect 2 "option '--modes': '99999999999999999999999' is not allowed" droppers --method modal --modes 99999999999999999999999
+expect 2 "option '--modes': '-5' is not allowed" droppers --method modal --modes -5
+expect 2 "5 modes (--modes) are fewer than the 9 droppers" droppers --method modal --modes 5
+expect 2 "'--modes' applies to the modal method only" droppers --modes 50
+expect 2 "more than one case file given" droppers "$src/examples/seed_rigid.json" "$src/examples/seed_flexible.json"
+expect 2 "option '--json' is given twice" convergence --json --json
+expect 2 "option '--json' takes no value" droppers --json=yes
+expect 2 "option '--csv' needs a value (DIR)" droppers --csv
+expect 2 "option '--count': '0' is not allowed" modes --count 0
+expect 2 "option '--count': '1.5' is not allowed" modes --count 1.5
+expect 2 "unknown option '--modes'" modes --modes 5
+expect 2 "unknown option '--csv'" convergence --csv "$tmp"
+expect 2 "cannot open" droppers "$tmp/no-such-case.json"
+expect 2 "cannot read" droppers "$tmp"
+
+# --csv onto a regular file: refused, nothing on stdout.
+: >"$tmp/plain-file"
+expect 2 "cannot create the directory" droppers --csv "$tmp/plain-file"
+expect 2 "cannot create the directory" droppers --csv "$tmp/plain-file/sub"
+
+# A numerical failure is exit 1 with the library's message.
+expect 1 "singular or ill-conditioned" convergence "$data/bad_close_droppers.json"
+# ... while the frequencies of the same wires do not depend on the droppers.
+"$catana" modes --count 2 "$data/bad_close_droppers.json" >/dev/null 2>&1 ||
+  fail "catana modes failed on a case whose only fault is the dropper spacing"
+
+if [ "$failures" -ne 0 ]; then
+  echo "$failures check(s) failed" >&2
+  exit 1
+fi
+echo "cli_errors: all checks passed"

@@ -1,0 +1,36 @@
+/* The seed benchmark span (method.md section 3; seed Tables 2 and 3), shared
+ * by the library tests. */
+#ifndef CATANA_TESTS_SEED_CASE_H
+#define CATANA_TESTS_SEED_CASE_H
+
+#include <catana/design.h>
+
+static const double seed_positions_m[9] = {4.5,  10.25, 16.0, 21.75, 27.5,
+                                           33.25, 39.0, 44.75, 50.5};
+/* Table 3's whole-millimetre sags, as heights (y up) */
+static const double seed_targets_m[9] = {0.0,    -0.024, -0.041, -0.052, -0.055,
+                                         -0.052, -0.041, -0.024, 0.0};
+/* seed Table 4, CatAna row (first five droppers; the layout is symmetric) */
+static const double seed_catana_forces_N[5] = {192.06, 51.30, 53.88, 49.19, 53.93};
+
+static inline catana_design_input seed_input(catana_steady_arm_model model) {
+  catana_design_input in = {
+      .gravity_m_s2 = 9.81,
+      .span_length_m = 55.0,
+      .encumbrance_m = 1.2,
+      .contact_wire = {1.35, 22000.0, 195.0},
+      .messenger_wire = {1.08, 16000.0, 131.7},
+      .dropper_count = 9,
+      .dropper_position_m = seed_positions_m,
+      .target_height_m = seed_targets_m,
+      .dropper_mass_kg_m = 0.117,
+      .clamp_mass_contact_kg = 0.195,
+      .clamp_mass_messenger_kg = 0.165,
+      .steady_arm = {model, 0.0, 0.0},
+      .method = CATANA_METHOD_EXACT,
+      .modes = 100,
+  };
+  return in;
+}
+
+#endif
