@@ -10,7 +10,6 @@
  * for any k l.  The end conditions give a 4x4 system for c1..c4. */
 #include "exact/exact_impl.h"
 
-#include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -63,6 +62,28 @@ double catana_exact_load_term(const catana_span *span, double k,
   return v;
 }
 
+/* The load part y, y', y'', y''' at x in one pass: one exponential per
+ * force instead of four (the end conditions need all four). */
+static void load_terms_all(const catana_span *span, double k,
+                           const catana_loads *loads, double x, double L[4]) {
+  double P = span->beam.tension_N, l = span->beam.length_m;
+  double w = loads ? loads->weight_N_m : 0.0;
+  L[0] = w * x * (x - l) / (2.0 * P);
+  L[1] = w * (2.0 * x - l) / (2.0 * P);
+  L[2] = w / P;
+  L[3] = 0.0;
+  if (!loads)
+    return;
+  for (size_t j = 0; j < loads->count; j++) {
+    double r = x - loads->position_m[j], a = fabs(r), s = sgn(r);
+    double e = exp(-k * a), F = loads->force_N[j] / (2.0 * P);
+    L[0] -= F * (a + e / k);
+    L[1] -= F * s * (-expm1(-k * a));
+    L[2] -= F * k * e;
+    L[3] += F * k * k * s * e;
+  }
+}
+
 /* The two rows of one end: coefficients of c1..c4 and the part of the right
  * side that does not depend on the loads.  side: 0 left, 1 right. */
 static void end_rows(const catana_span *s, double k, int side, double (*row)[4],
@@ -104,8 +125,7 @@ static void end_load(const catana_span *s, double k, int side,
   double EI = s->beam.bending_stiffness_Nm2, P = s->beam.tension_N;
   double sign = side ? -1.0 : 1.0;
   double L[4];
-  for (int d = 0; d < 4; d++)
-    L[d] = catana_exact_load_term(s, k, loads, x, d);
+  load_terms_all(s, k, loads, x, L);
   if (e->vertical == CATANA_VERTICAL_FIXED)
     out[0] = L[0];
   else
@@ -117,6 +137,48 @@ static void end_load(const catana_span *s, double k, int side,
                     ? e->rotational_stiffness_Nm_rad
                     : 0.0;
     out[1] = EI * L[2] - sign * kr * L[1];
+  }
+}
+
+/* 4x4 LU with partial pivoting, in place (row major).  Hand-written: the
+ * system is tiny and solved for every load case, where LAPACK's call and
+ * layout overhead would dominate.  Returns 0 if a pivot is exactly zero. */
+static int lu4_factor(double a[16], int piv[4]) {
+  for (int c = 0; c < 4; c++) {
+    int p = c;
+    for (int r = c + 1; r < 4; r++)
+      if (fabs(a[4 * r + c]) > fabs(a[4 * p + c]))
+        p = r;
+    piv[c] = p;
+    if (a[4 * p + c] == 0.0)
+      return 0;
+    if (p != c)
+      for (int j = 0; j < 4; j++) {
+        double t = a[4 * c + j];
+        a[4 * c + j] = a[4 * p + j], a[4 * p + j] = t;
+      }
+    for (int r = c + 1; r < 4; r++) {
+      double f = a[4 * r + c] /= a[4 * c + c];
+      for (int j = c + 1; j < 4; j++)
+        a[4 * r + j] -= f * a[4 * c + j];
+    }
+  }
+  return 1;
+}
+
+static void lu4_solve(const double a[16], const int piv[4], double b[4]) {
+  /* rows were swapped whole, so apply every interchange before L */
+  for (int c = 0; c < 4; c++) {
+    double t = b[piv[c]];
+    b[piv[c]] = b[c], b[c] = t;
+  }
+  for (int c = 0; c < 4; c++)
+    for (int r = c + 1; r < 4; r++)
+      b[r] -= a[4 * r + c] * b[c];
+  for (int r = 3; r >= 0; r--) {
+    for (int j = r + 1; j < 4; j++)
+      b[r] -= a[4 * r + j] * b[j];
+    b[r] /= a[4 * r + r];
   }
 }
 
@@ -132,9 +194,9 @@ int catana_exact_bc_factor(const catana_span *span, catana_exact_bc *bc,
                        "solution (the design solver fixes it with the targets)");
   bc->span = *span;
   bc->k = catana_span_static_wavenumber(span);
-  double row[4][4], base[2];
-  end_rows(span, bc->k, 0, &row[0], base);
-  end_rows(span, bc->k, 1, &row[2], base);
+  double row[4][4];
+  end_rows(span, bc->k, 0, &row[0], bc->base);
+  end_rows(span, bc->k, 1, &row[2], bc->base + 2);
   double anorm = 0.0;
   for (int i = 0; i < 4; i++) {
     double m = 0.0;
@@ -148,36 +210,36 @@ int catana_exact_bc_factor(const catana_span *span, catana_exact_bc *bc,
     }
     anorm = fmax(anorm, rs);
   }
-  lapack_int ipiv[4];
-  lapack_int info = LAPACKE_dgetrf(LAPACK_ROW_MAJOR, 4, 4, bc->lu, 4, ipiv);
+  /* reciprocal condition in the infinity norm, from the explicit inverse */
   double rcond = 0.0;
-  if (info == 0)
-    LAPACKE_dgecon(LAPACK_ROW_MAJOR, 'I', 4, bc->lu, 4, anorm, &rcond);
-  if (info != 0 || !(rcond > 1e-14))
+  if (lu4_factor(bc->lu, bc->ipiv)) {
+    double inv_rows[4] = {0, 0, 0, 0};
+    for (int j = 0; j < 4; j++) {
+      double e[4] = {0, 0, 0, 0};
+      e[j] = 1.0;
+      lu4_solve(bc->lu, bc->ipiv, e);
+      for (int i = 0; i < 4; i++)
+        inv_rows[i] += fabs(e[i]);
+    }
+    double inorm = fmax(fmax(inv_rows[0], inv_rows[1]), fmax(inv_rows[2], inv_rows[3]));
+    rcond = 1.0 / (anorm * inorm);
+  }
+  if (!(rcond > 1e-14))
     return catana_fail(err, CATANA_ESINGULAR,
                        "the end conditions do not determine the static shape "
                        "(reciprocal condition %.3g)",
                        rcond);
-  for (int i = 0; i < 4; i++)
-    bc->ipiv[i] = (int)ipiv[i];
   return CATANA_OK;
 }
 
 void catana_exact_bc_coef(const catana_exact_bc *bc, const catana_loads *loads,
                           double coef[4]) {
-  double row[4][4], base[4], ld[4];
-  end_rows(&bc->span, bc->k, 0, &row[0], base);
-  end_rows(&bc->span, bc->k, 1, &row[2], base + 2);
+  double ld[4];
   end_load(&bc->span, bc->k, 0, loads, ld);
   end_load(&bc->span, bc->k, 1, loads, ld + 2);
-  double rhs[4];
   for (int i = 0; i < 4; i++)
-    rhs[i] = (base[i] - ld[i]) * bc->row_scale[i];
-  lapack_int ipiv[4];
-  for (int i = 0; i < 4; i++)
-    ipiv[i] = bc->ipiv[i];
-  LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', 4, 1, bc->lu, 4, ipiv, rhs, 1);
-  memcpy(coef, rhs, sizeof rhs);
+    coef[i] = (bc->base[i] - ld[i]) * bc->row_scale[i];
+  lu4_solve(bc->lu, bc->ipiv, coef);
 }
 
 catana_deflection *catana_deflection_new(const catana_span *span,

@@ -15,6 +15,7 @@ typedef struct {
   double lu[16];   /* LU factors of the row-scaled 4x4 system, row major */
   int ipiv[4];
   double row_scale[4];
+  double base[4]; /* right side from the end data alone (no loads) */
 } catana_exact_bc;
 
 int catana_exact_bc_factor(const catana_span *span, catana_exact_bc *bc,
