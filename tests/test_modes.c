@@ -25,8 +25,8 @@ static const double PI = 3.14159265358979323846;
   do {                                                                         \
     double a_ = (a), b_ = (b);                                                 \
     double s_ = fmax(fabs(b_), (floor_));                                      \
-    if (!(fabs(a_ - b_) <= (tol) * s_))                                        \
-      fail_msg("%s = %.17g, expected %.17g (rel. error %.3g > %.3g)", #a, a_, \
+    if (!(fabs(a_ - b_) <= (tol)*s_))                                          \
+      fail_msg("%s = %.17g, expected %.17g (rel. error %.3g > %.3g)", #a, a_,  \
                b_, fabs(a_ - b_) / s_, (double)(tol));                         \
   } while (0)
 
@@ -98,13 +98,13 @@ static void check_pinned(catana_beam b, size_t count) {
       double x = xs[q] * b.length_m;
       assert_close(catana_modes_shape(m, probe[p], x, 0), sin(k * x), 1e-8,
                    1.0);
-      assert_close(catana_modes_shape(m, probe[p], x, 1), k * cos(k * x),
-                   1e-8, k);
-      assert_close(catana_modes_shape(m, probe[p], x, 2),
-                   -k * k * sin(k * x), 1e-8, k * k);
+      assert_close(catana_modes_shape(m, probe[p], x, 1), k * cos(k * x), 1e-8,
+                   k);
+      assert_close(catana_modes_shape(m, probe[p], x, 2), -k * k * sin(k * x),
+                   1e-8, k * k);
     }
-    assert_close(catana_modes_shape_norm2(m, probe[p]), 0.5 * b.length_m,
-                 1e-12, 0.0);
+    assert_close(catana_modes_shape_norm2(m, probe[p]), 0.5 * b.length_m, 1e-12,
+                 0.0);
     assert_close(catana_modes_shape_integral(m, probe[p]),
                  (1.0 - cos(k * b.length_m)) / k, 1e-9, b.length_m);
   }
@@ -160,10 +160,10 @@ static void piece_stiffness_should_reduce_to_beam_element(void **state) {
   double h = 1.37, EI = 2385.0, P = 1e-3 * EI / (h * h);
   catana_beam b = {10.0, EI, P, 1.35};
   double k[16], e = EI / (h * h * h), g = P / (30.0 * h), hh = h * h;
-  double ke[16] = {12,     6 * h, -12,    6 * h, 6 * h, 4 * hh, -6 * h, 2 * hh,
-                   -12,    -6 * h, 12,    -6 * h, 6 * h, 2 * hh, -6 * h, 4 * hh};
-  double kg[16] = {36,     3 * h, -36,    3 * h, 3 * h, 4 * hh, -3 * h, -hh,
-                   -36,    -3 * h, 36,    -3 * h, 3 * h, -hh,   -3 * h, 4 * hh};
+  double ke[16] = {12,  6 * h,  -12, 6 * h,  6 * h, 4 * hh, -6 * h, 2 * hh,
+                   -12, -6 * h, 12,  -6 * h, 6 * h, 2 * hh, -6 * h, 4 * hh};
+  double kg[16] = {36,  3 * h,  -36, 3 * h,  3 * h, 4 * hh, -3 * h, -hh,
+                   -36, -3 * h, 36,  -3 * h, 3 * h, -hh,    -3 * h, 4 * hh};
   assert_int_equal(catana_modes_piece_stiffness(&b, h, 1e-4, k), CATANA_OK);
   for (int r = 0; r < 16; ++r)
     assert_close(k[r], e * ke[r] + g * kg[r], 1e-5, e);
@@ -238,8 +238,8 @@ static void guided_guided_should_list_rigid_mode_then_cosines(void **state) {
     assert_true(catana_modes_shape(m, 0, x, 1) == 0.0);
   }
   assert_close(catana_modes_shape_norm2(m, 0), 0.5 * b.length_m, 1e-15, 0.0);
-  assert_close(catana_modes_shape_integral(m, 0), b.length_m * sqrt(0.5),
-               1e-15, 0.0);
+  assert_close(catana_modes_shape_integral(m, 0), b.length_m * sqrt(0.5), 1e-15,
+               0.0);
   for (size_t i = 1; i < 40; ++i) {
     double k = (double)i * PI / b.length_m;
     assert_false(catana_modes_is_rigid(m, i));
@@ -300,8 +300,7 @@ static void clamped_seed_2000_modes_should_be_complete_and_exact(void **st) {
     double a = catana_modes_shape(m, i, 0.0, 2);
     assert_true(a > 0.0);
     assert_close(catana_modes_shape(m, i, 0.0, 0), 0.0, 1e-10, 1.0);
-    assert_close(catana_modes_shape(m, i, b.length_m, 1), 0.0, 1e-10,
-                 sqrt(a));
+    assert_close(catana_modes_shape(m, i, b.length_m, 1), 0.0, 1e-10, sqrt(a));
   }
   catana_modes_free(m);
 }
@@ -355,50 +354,103 @@ static double quad(double (*f)(double, void *), product *p, double l,
   return r;
 }
 
-static void spring_modes_should_be_orthogonal_and_normalised(void **state) {
-  (void)state;
-  catana_beam b = other_beam();
-  double kl = 3.71e4, kr = 1.29e5, rl = 2.9e3, rr = 8.5e2;
-  catana_span s = span_of(b, spring_end(kl, CATANA_ROTATION_SPRING, rl),
-                          spring_end(kr, CATANA_ROTATION_SPRING, rr));
-  const size_t N = 8;
-  catana_modes *m = compute(&s, N);
-  double l = b.length_m, EI = b.bending_stiffness_Nm2, P = b.tension_N;
+static double vertical_k(const catana_end *e) {
+  return e->vertical == CATANA_VERTICAL_SPRING ? e->stiffness_N_m : 0.0;
+}
+static double rotation_k(const catana_end *e) {
+  return e->rotation == CATANA_ROTATION_SPRING ? e->rotational_stiffness_Nm_rad
+                                               : 0.0;
+}
+
+/* An end condition of span.h from the shape's derivatives at the end
+ * (side -1 left, +1 right), against the sizes of phi ~ 1, phi' ~ a,
+ * phi'' ~ a b and the shear ~ EI a^2 b of a normalised mode. */
+static void check_end_condition(const catana_modes *m, size_t i,
+                                const catana_span *s, int side) {
+  const catana_end *e = side < 0 ? &s->left : &s->right;
+  double EI = s->beam.bending_stiffness_Nm2, P = s->beam.tension_N;
+  double w = catana_modes_omega(m, i), q = P / (2.0 * EI);
+  double ab = w * sqrt(s->beam.mass_kg_m / EI);
+  double a = sqrt(q + sqrt(q * q + ab * ab)), b = ab / a;
+  double x = side < 0 ? 0.0 : s->beam.length_m;
+  double y = catana_modes_shape(m, i, x, 0), t = catana_modes_shape(m, i, x, 1);
+  double c = catana_modes_shape(m, i, x, 2), v = catana_modes_shape(m, i, x, 3);
+  double shear = EI * v - P * t, k = vertical_k(e), kr = rotation_k(e);
+  if (e->vertical == CATANA_VERTICAL_FIXED)
+    assert_close(y, 0.0, 1e-10, 1.0);
+  else
+    assert_close(shear - side * k * y, 0.0, 1e-9, EI * a * a * b + k);
+  if (e->rotation == CATANA_ROTATION_FIXED)
+    assert_close(t, 0.0, 1e-10, a);
+  else
+    assert_close(EI * c + side * kr * t, 0.0, 1e-9, EI * a * b + kr * a);
+}
+
+/* Modes of a span with springs: orthogonal and normalised by quadrature,
+ * frequencies equal to their Rayleigh quotients, the end conditions met,
+ * and the count in step with the characteristic matrix. */
+static void check_spring_span(const catana_span *s, size_t N) {
+  catana_modes *m = compute(s, N);
+  double l = s->beam.length_m, EI = s->beam.bending_stiffness_Nm2;
+  double P = s->beam.tension_N;
   for (size_t i = 0; i < N; ++i) {
     product p = {m, i, i, 0, 0};
     double w = catana_modes_omega(m, i);
     assert_close(quad(product_fn, &p, l, 0.0), 0.5 * l, 1e-10, 0.0);
     assert_close(catana_modes_shape_norm2(m, i), 0.5 * l, 1e-12, 0.0);
-    assert_close(catana_modes_shape_integral(m, i), quad(single_fn, &p, l, 1e-11 * l),
-                 1e-10, l);
+    assert_close(catana_modes_shape_integral(m, i),
+                 quad(single_fn, &p, l, 1e-11 * l), 1e-10, l);
     for (size_t j = i + 1; j < N; ++j) {
       product pj = {m, i, j, 0, 0};
       assert_close(quad(product_fn, &pj, l, 1e-11 * l), 0.0, 1e-10, l);
     }
-    /* Rayleigh quotient: w^2 rhoA int phi^2 = bending + tension + springs */
+    /* Rayleigh: w^2 rhoA int phi^2 = bending + tension + spring energy */
     product bend = {m, i, i, 2, 2}, pull = {m, i, i, 1, 1};
     double y0 = catana_modes_shape(m, i, 0.0, 0);
     double yl = catana_modes_shape(m, i, l, 0);
     double t0 = catana_modes_shape(m, i, 0.0, 1);
     double tl = catana_modes_shape(m, i, l, 1);
-    double energy = EI * quad(product_fn, &bend, l, 0.0) +
-                    P * quad(product_fn, &pull, l, 0.0) + kl * y0 * y0 +
-                    kr * yl * yl + rl * t0 * t0 + rr * tl * tl;
-    assert_close(w * w * b.mass_kg_m * 0.5 * l, energy, 1e-9, 0.0);
-    /* the end conditions of span.h, from the shape's derivatives */
-    double s0 = EI * catana_modes_shape(m, i, 0.0, 3) - P * t0;
-    double sl = EI * catana_modes_shape(m, i, l, 3) - P * tl;
-    assert_close(s0 + kl * y0, 0.0, 1e-9, fabs(s0));
-    assert_close(sl - kr * yl, 0.0, 1e-9, fabs(sl));
-    assert_close(EI * catana_modes_shape(m, i, 0.0, 2) - rl * t0, 0.0, 1e-9,
-                 fabs(rl * t0));
-    assert_close(EI * catana_modes_shape(m, i, l, 2) + rr * tl, 0.0, 1e-9,
-                 fabs(rr * tl));
-    /* the count agrees with the characteristic matrix */
-    assert_int_equal(count_below(&s, w * (1.0 - 1e-9)), i);
-    assert_int_equal(count_below(&s, w * (1.0 + 1e-9)), i + 1);
+    double energy =
+        EI * quad(product_fn, &bend, l, 0.0) +
+        P * quad(product_fn, &pull, l, 0.0) + vertical_k(&s->left) * y0 * y0 +
+        vertical_k(&s->right) * yl * yl + rotation_k(&s->left) * t0 * t0 +
+        rotation_k(&s->right) * tl * tl;
+    assert_close(w * w * s->beam.mass_kg_m * 0.5 * l, energy, 1e-9, 0.0);
+    check_end_condition(m, i, s, -1);
+    check_end_condition(m, i, s, 1);
+    assert_int_equal(count_below(s, w * (1.0 - 1e-9)), i);
+    assert_int_equal(count_below(s, w * (1.0 + 1e-9)), i + 1);
   }
   catana_modes_free(m);
+}
+
+static void spring_modes_should_be_orthogonal_and_normalised(void **state) {
+  (void)state;
+  catana_span s =
+      span_of(other_beam(), spring_end(3.71e4, CATANA_ROTATION_SPRING, 2.9e3),
+              spring_end(1.29e5, CATANA_ROTATION_SPRING, 8.5e2));
+  check_spring_span(&s, 8);
+  /* a flexible steady arm on one side, a soft free end on the other */
+  s = span_of(contact_wire(), spring_end(2.3e3, CATANA_ROTATION_FIXED, 0.0),
+              spring_end(17.9, CATANA_ROTATION_FREE, 0.0));
+  check_spring_span(&s, 8);
+}
+
+/* Soft guided ends (k = 0.37 and 0.53 N/m): the wire bounces on them at
+ * w^2 ~ (k1 + k2) / (rhoA l), with b l < 1, where the sine column of the
+ * basis is sin(b x) / (b l). */
+static void soft_springs_should_give_a_slow_bounce_mode(void **state) {
+  (void)state;
+  catana_beam b = contact_wire();
+  catana_span s = span_of(b, spring_end(0.37, CATANA_ROTATION_FIXED, 0.0),
+                          spring_end(0.53, CATANA_ROTATION_FIXED, 0.0));
+  catana_modes *m = compute(&s, 3);
+  double w0 = catana_modes_omega(m, 0);
+  assert_false(catana_modes_is_rigid(m, 0));
+  assert_close(w0, sqrt((0.37 + 0.53) / (b.mass_kg_m * b.length_m)), 1e-3, 0.0);
+  assert_true(w0 * sqrt(b.mass_kg_m / b.tension_N) * b.length_m < 1.0);
+  catana_modes_free(m);
+  check_spring_span(&s, 3);
 }
 
 /* The closed-form norm and integral of clamped seed modes, with their
@@ -412,10 +464,10 @@ static void closed_form_integrals_should_match_quadrature(void **state) {
   catana_modes *m = compute(&s, N);
   for (size_t i = 0; i < N; ++i) {
     product p = {m, i, i, 0, 0};
-    assert_close(catana_modes_shape_norm2(m, i), quad(product_fn, &p, 55.0, 0.0),
-                 1e-10, 0.0);
-    assert_close(catana_modes_shape_integral(m, i), quad(single_fn, &p, 55.0, 1e-11 * 55.0),
-                 1e-10, 55.0);
+    assert_close(catana_modes_shape_norm2(m, i),
+                 quad(product_fn, &p, 55.0, 0.0), 1e-10, 0.0);
+    assert_close(catana_modes_shape_integral(m, i),
+                 quad(single_fn, &p, 55.0, 1e-11 * 55.0), 1e-10, 55.0);
   }
   catana_modes_free(m);
 }
@@ -424,8 +476,8 @@ static void closed_form_integrals_should_match_quadrature(void **state) {
 
 static void compute_should_reject_bad_arguments(void **state) {
   (void)state;
-  catana_span s = span_of(contact_wire(), catana_end_pinned(0.0),
-                          catana_end_pinned(0.0));
+  catana_span s =
+      span_of(contact_wire(), catana_end_pinned(0.0), catana_end_pinned(0.0));
   catana_modes *m = (catana_modes *)&s; /* must be reset to NULL */
   catana_error err = {{0}};
   assert_int_equal(catana_modes_compute(NULL, 3, &m, &err), CATANA_EINVAL);
@@ -454,8 +506,8 @@ static void compute_should_reject_bad_arguments(void **state) {
 
 static void count_below_should_reject_bad_arguments(void **state) {
   (void)state;
-  catana_span s = span_of(contact_wire(), catana_end_pinned(0.0),
-                          catana_end_pinned(0.0));
+  catana_span s =
+      span_of(contact_wire(), catana_end_pinned(0.0), catana_end_pinned(0.0));
   size_t J = 7;
   catana_error err = {{0}};
   assert_int_equal(catana_modes_count_below(NULL, 1.0, &J, &err),
@@ -464,13 +516,11 @@ static void count_below_should_reject_bad_arguments(void **state) {
   assert_int_equal(catana_modes_count_below(&s, 1.0, NULL, &err),
                    CATANA_EINVAL);
   assert_message_names(err, "count");
-  assert_int_equal(catana_modes_count_below(&s, -3.0, &J, &err),
-                   CATANA_EINVAL);
+  assert_int_equal(catana_modes_count_below(&s, -3.0, &J, &err), CATANA_EINVAL);
   assert_message_names(err, "omega_rad_s");
   assert_int_equal(catana_modes_count_below(&s, NAN, &J, &err), CATANA_EINVAL);
   assert_message_names(err, "omega_rad_s");
-  assert_int_equal(catana_modes_count_below(&s, 1e30, &J, &err),
-                   CATANA_ERANGE);
+  assert_int_equal(catana_modes_count_below(&s, 1e30, &J, &err), CATANA_ERANGE);
   assert_message_names(err, "omega_rad_s");
   assert_int_equal(J, 7);
 }
@@ -481,8 +531,8 @@ static void accessors_should_tolerate_null_and_out_of_range(void **state) {
   assert_int_equal(catana_modes_count(NULL), 0);
   assert_true(isnan(catana_modes_omega(NULL, 0)));
   assert_false(catana_modes_is_rigid(NULL, 0));
-  catana_span s = span_of(contact_wire(), catana_end_pinned(0.0),
-                          catana_end_pinned(0.0));
+  catana_span s =
+      span_of(contact_wire(), catana_end_pinned(0.0), catana_end_pinned(0.0));
   catana_modes *m = compute(&s, 2);
   assert_true(isnan(catana_modes_omega(m, 2)));
   assert_true(isnan(catana_modes_shape(m, 0, -0.1, 0)));
@@ -501,8 +551,8 @@ static void *failing_calloc(size_t n, size_t size) {
 
 static void compute_should_report_out_of_memory(void **state) {
   (void)state;
-  catana_span s = span_of(contact_wire(), catana_end_clamped(0.0),
-                          catana_end_clamped(0.0));
+  catana_span s =
+      span_of(contact_wire(), catana_end_clamped(0.0), catana_end_clamped(0.0));
   catana_modes_options o = {CATANA_MODES_DEFAULT_ITERATIONS, failing_calloc};
   for (alloc_fail_at = 1; alloc_fail_at <= 4; ++alloc_fail_at) {
     catana_modes *m = NULL;
@@ -521,8 +571,8 @@ static void compute_should_report_out_of_memory(void **state) {
 
 static void compute_should_report_no_convergence(void **state) {
   (void)state;
-  catana_span s = span_of(other_beam(), catana_end_clamped(0.0),
-                          catana_end_pinned(0.0));
+  catana_span s =
+      span_of(other_beam(), catana_end_clamped(0.0), catana_end_pinned(0.0));
   catana_modes_options o = {1, NULL};
   catana_modes *m = NULL;
   catana_error err = {{0}};
@@ -545,6 +595,7 @@ int main(void) {
       cmocka_unit_test(clamped_seed_2000_modes_should_be_complete_and_exact),
       cmocka_unit_test(stiff_vertical_springs_should_approach_pinned),
       cmocka_unit_test(spring_modes_should_be_orthogonal_and_normalised),
+      cmocka_unit_test(soft_springs_should_give_a_slow_bounce_mode),
       cmocka_unit_test(closed_form_integrals_should_match_quadrature),
       cmocka_unit_test(compute_should_reject_bad_arguments),
       cmocka_unit_test(count_below_should_reject_bad_arguments),

@@ -43,7 +43,9 @@ size_t catana_modes_count(const catana_modes *modes);
 double catana_modes_omega(const catana_modes *modes, size_t i);
 /* 1 for the rigid (zero-frequency) translation mode. */
 int catana_modes_is_rigid(const catana_modes *modes, size_t i);
-/* phi_i and its derivatives (derivative 0..3) at x_m in [0, l]. */
+/* phi_i and its derivatives (derivative 0..3) at x_m in [0, l].
+ * The accessors return NaN (0 for count and is_rigid) for a NULL object,
+ * i >= count, x_m outside [0, l] or a derivative outside 0..3. */
 double catana_modes_shape(const catana_modes *modes, size_t i, double x_m,
                           int derivative);
 /* integral_0^l phi_i dx, closed form. */
@@ -52,7 +54,10 @@ double catana_modes_shape_integral(const catana_modes *modes, size_t i);
 double catana_modes_shape_norm2(const catana_modes *modes, size_t i);
 
 /* Wittrick-Williams count: the number of natural frequencies of `span`
- * strictly below omega_rad_s (the rigid mode counts for omega > 0). */
+ * strictly below omega_rad_s (the rigid mode counts for omega > 0).
+ * omega_rad_s must be finite and >= 0 (CATANA_EINVAL); CATANA_ERANGE when
+ * it is so high that the count would need more than 1e7 beam pieces
+ * (about 1e7 modes). */
 int catana_modes_count_below(const catana_span *span, double omega_rad_s,
                              size_t *count, catana_error *err);
 

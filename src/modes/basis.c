@@ -173,7 +173,7 @@ void catana_modes_char_matrix(const catana_span *span, double omega,
       mx = fmax(mx, fabs(cm[4 * i + j]));
     if (mx > 0.0 && isfinite(mx))
       for (int j = 0; j < 4; ++j)
-        cm[4 * i + j] /= mx;
+        cm[4 * i + j] *= 1.0 / mx;
   }
 }
 
@@ -197,8 +197,9 @@ double catana_modes_char_det(const catana_span *span, double omega) {
       det = -det;
     }
     det *= m[4 * c + c];
+    double inv = 1.0 / m[4 * c + c];
     for (int r = c + 1; r < 4; ++r) {
-      double f = m[4 * r + c] / m[4 * c + c];
+      double f = m[4 * r + c] * inv;
       for (int j = c + 1; j < 4; ++j)
         m[4 * r + j] -= f * m[4 * c + j];
     }

@@ -198,15 +198,18 @@ static int chain_coupling(const chain *c, size_t j, double x[4]) {
   return x[0] != 0.0 || x[1] != 0.0 || x[2] != 0.0 || x[3] != 0.0;
 }
 
-/* D - X^T P^-1 X for 2 x 2 X (row-major) and pivot P with determinant det. */
+/* D - X^T P^-1 X for 2 x 2 X (row-major) and pivot P with determinant det:
+ * X^T adj(P) X does not wait for det, which keeps the chain of dependent
+ * operations from one pivot to the next short. */
 static sym2 schur(sym2 d, sym2 piv, double det, const double x[4]) {
-  double y00 = (piv.r * x[0] - piv.q * x[2]) / det;
-  double y01 = (piv.r * x[1] - piv.q * x[3]) / det;
-  double y10 = (piv.p * x[2] - piv.q * x[0]) / det;
-  double y11 = (piv.p * x[3] - piv.q * x[1]) / det;
-  d.p -= x[0] * y00 + x[2] * y10;
-  d.q -= x[0] * y01 + x[2] * y11;
-  d.r -= x[1] * y01 + x[3] * y11;
+  double y00 = piv.r * x[0] - piv.q * x[2];
+  double y01 = piv.r * x[1] - piv.q * x[3];
+  double y10 = piv.p * x[2] - piv.q * x[0];
+  double y11 = piv.p * x[3] - piv.q * x[1];
+  double inv = 1.0 / det;
+  d.p -= (x[0] * y00 + x[2] * y10) * inv;
+  d.q -= (x[0] * y01 + x[2] * y11) * inv;
+  d.r -= (x[1] * y01 + x[3] * y11) * inv;
   return d;
 }
 

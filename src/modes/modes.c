@@ -242,8 +242,8 @@ static int null_vector(const catana_span *span, double w, double c[4],
   for (int i = 0; i < 4; ++i) /* column-major for LAPACK: no copies */
     for (int j = 0; j < 4; ++j)
       a[i + 4 * j] = cm[4 * i + j];
-  lapack_int info = LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'N', 'A', 4, 4, a,
-                                        4, s, u, 1, vt, 4, work, 256);
+  lapack_int info = LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'N', 'A', 4, 4, a, 4,
+                                        s, u, 1, vt, 4, work, 256);
   if (info != 0)
     return catana_fail(err, CATANA_ENOCONV,
                        "omega = %.17g rad/s: SVD of the characteristic "
@@ -285,8 +285,8 @@ static int normalise(const catana_modes_basis *bs, double c[4], double w,
     double v[4];
     catana_modes_basis_eval(bs, 0.0, k, v);
     double val = c[0] * v[0] + c[1] * v[1] + c[2] * v[2] + c[3] * v[3];
-    double scale = (fabs(c[0]) + fabs(c[1])) * ak + fabs(c[2]) * sk +
-                   fabs(c[3]) * bk;
+    double scale =
+        (fabs(c[0]) + fabs(c[1])) * ak + fabs(c[2]) * sk + fabs(c[3]) * bk;
     if (fabs(val) > 1e-10 * scale) {
       if (val < 0.0)
         for (int i = 0; i < 4; ++i)
@@ -302,8 +302,8 @@ static int normalise(const catana_modes_basis *bs, double c[4], double w,
 
 /* ---- the public entry points ------------------------------------------- */
 
-static int check_args(const catana_span *span, size_t count,
-                      catana_modes **out, catana_error *err) {
+static int check_args(const catana_span *span, size_t count, catana_modes **out,
+                      catana_error *err) {
   if (!out)
     return catana_fail(err, CATANA_EINVAL, "out: NULL pointer");
   *out = NULL;
@@ -363,8 +363,8 @@ int catana_modes_compute_with(const catana_span *span, size_t count,
   void *(*alloc)(size_t, size_t) = opts && opts->alloc ? opts->alloc : calloc;
   catana_modes *md = modes_alloc(span, count, alloc);
   if (!md)
-    return catana_fail(err, CATANA_ENOMEM,
-                       "count: no memory for %zu modes", count);
+    return catana_fail(err, CATANA_ENOMEM, "count: no memory for %zu modes",
+                       count);
   md->rigid = catana_span_has_rigid_mode(span);
   /* Every GSL call here is set up so that it cannot raise a GSL error
    * (brackets straddle a sign change, det is finite), except an allocation
@@ -375,9 +375,14 @@ int catana_modes_compute_with(const catana_span *span, size_t count,
     catana_modes_free(md);
     return catana_fail(err, CATANA_ENOMEM, "no memory for the root solver");
   }
-  finder f = {&md->span, count, md->rigid,
-              opts ? opts->max_iterations : CATANA_MODES_DEFAULT_ITERATIONS,
-              solver, {&md->span}, err};
+  finder f = {.span = &md->span,
+              .count = count,
+              .rigid = md->rigid,
+              .max_iter =
+                  opts ? opts->max_iterations : CATANA_MODES_DEFAULT_ITERATIONS,
+              .solver = solver,
+              .ctx = {&md->span},
+              .err = err};
   if (md->rigid)
     md->omega[0] = 0.0;
   st = find_frequencies(&f, md->omega);

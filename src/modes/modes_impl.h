@@ -15,11 +15,11 @@
  * sigma = min(b len, 1) (continuous and positive in w, so S stays O(1) and
  * independent of C as b -> 0, where S -> x / len). */
 typedef struct {
-  double len;   /* m */
-  double a, b;  /* 1/m; a >= sqrt(P/EI) > 0, b >= 0 */
-  double ib;    /* b / sigma: b when b len >= 1, 1 / len otherwise */
-  int small;    /* 1 when b len < 1 (sigma = b len) */
-  double ea;    /* e^{-a len} */
+  double len;  /* m */
+  double a, b; /* 1/m; a >= sqrt(P/EI) > 0, b >= 0 */
+  double ib;   /* b / sigma: b when b len >= 1, 1 / len otherwise */
+  int small;   /* 1 when b len < 1 (sigma = b len) */
+  double ea;   /* e^{-a len} */
 } catana_modes_basis;
 
 /* a and b without cancellation: a^2 = P/(2EI) + hypot(P/(2EI), r),
