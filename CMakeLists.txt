@@ -84,6 +84,9 @@ install(TARGETS catana_static catana_shared catana
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/catana DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 install(FILES ${PROJECT_BINARY_DIR}/include/catana/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/catana)
+# Relocatable: the prefix is found from the .pc file itself, so an install
+# with `cmake --install --prefix DIR` works wherever DIR is.
+file(RELATIVE_PATH CATANA_PC_PREFIX_REL "/r/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/r")
 configure_file(catana.pc.in ${PROJECT_BINARY_DIR}/catana.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/catana.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 if(EXISTS ${PROJECT_SOURCE_DIR}/docs/catana.1)

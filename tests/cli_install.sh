@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# `cmake --install` puts the libraries, the headers under include/catana/,
+# catana.pc and the program in place, and a program builds against them
+# with pkg-config alone.  Usage: cli_install.sh CATANA_BIN SOURCE_DIR
+set -euo pipefail
+bin=$1
+build=$(dirname "$bin")
+prefix=$(mktemp -d)
+trap 'rm -rf "$prefix"' EXIT
+cmake --install "$build" --prefix "$prefix" >/dev/null
+libdir=$(ls -d "$prefix"/lib*/ | head -1)
+for f in "$prefix/bin/catana" "$prefix/include/catana/catana.h" "$prefix/include/catana/version.h" \
+         "$libdir/libcatana.a" "$libdir/pkgconfig/catana.pc"; do
+  [ -e "$f" ] || { echo "missing after install: $f"; exit 1; }
+done
+ls "$libdir"/libcatana.so* >/dev/null || { echo "missing shared library"; exit 1; }
+cat > "$prefix/use.c" <<'C'
+#include <catana/catana.h>
+#include <stdio.h>
+int main(void) {
+  catana_span s = {{55.0, 195.0, 22000.0, 1.35}, catana_end_pinned(0), catana_end_pinned(0)};
+  catana_loads ld = {13.2435, 0, NULL, NULL};
+  catana_deflection *d = NULL;
+  if (catana_exact_solve(&s, &ld, &d, NULL) != CATANA_OK) return 1;
+  printf("%.6f %s\n", catana_deflection_eval(d, 27.5, 0), catana_version());
+  catana_deflection_free(d);
+  return 0;
+}
+C
+export PKG_CONFIG_PATH="$libdir/pkgconfig"
+cc -std=c11 "$prefix/use.c" -o "$prefix/use" $(pkg-config --cflags --libs catana)
+out=$(LD_LIBRARY_PATH="$libdir" "$prefix/use")
+# mid-span sag of a pinned wire, close to the string's q l^2 / (8 P) = 0.22768 m
+echo "$out" | awk '{ if ($1 < -0.2280 || $1 > -0.2270) { print "unexpected sag " $1; exit 1 } }'
+"$prefix/bin/catana" --version | grep -q "catana" || { echo "installed program does not run"; exit 1; }
+echo "install: ok ($out)"
