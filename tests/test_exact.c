@@ -10,15 +10,7 @@
 
 #include <catana/catana.h>
 
-/* |a - b| <= tol * max(|b|, floor) */
-#define assert_close(a, b, tol, floor_)                                        \
-  do {                                                                         \
-    double a_ = (a), b_ = (b);                                                 \
-    double s_ = fmax(fabs(b_), (floor_));                                      \
-    if (!(fabs(a_ - b_) <= (tol) * s_))                                        \
-      fail_msg("%s = %.17g, expected %.17g (rel. error %.3g > %.3g)", #a, a_, \
-               b_, fabs(a_ - b_) / s_, (double)(tol));                         \
-  } while (0)
+#include "test_util.h"
 
 static catana_span span_with(double l, double EI, double P, catana_end left,
                              catana_end right) {

@@ -13,14 +13,7 @@
 
 static const double PI = 3.14159265358979323846;
 
-#define assert_close(a, b, tol, floor_)                                        \
-  do {                                                                         \
-    double a_ = (a), b_ = (b);                                                 \
-    double s_ = fmax(fabs(b_), (floor_));                                      \
-    if (!(fabs(a_ - b_) <= (tol) * s_))                                        \
-      fail_msg("%s = %.17g, expected %.17g (rel. error %.3g > %.3g)", #a, a_, \
-               b_, fabs(a_ - b_) / s_, (double)(tol));                         \
-  } while (0)
+#include "test_util.h"
 
 static catana_modes *modes_ok(const catana_span *s, size_t n) {
   catana_modes *m = NULL;
