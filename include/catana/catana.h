@@ -5,6 +5,7 @@
 #include <catana/deflection.h>
 #include <catana/design.h>
 #include <catana/modes.h>
+#include <catana/section.h>
 #include <catana/span.h>
 #include <catana/status.h>
 #include <catana/version.h>

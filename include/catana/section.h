@@ -1,0 +1,266 @@
+/* catana: the coupled multi-span catenary of a tensioning section
+ * (issue 3; docs/section-model.md).
+ *
+ * Both wires are tensioned Euler-Bernoulli beams discretised by finite
+ * elements with nodes at every support, dropper and mid-span (and at extra
+ * points: elasticity stations, load points).  The default element is the
+ * exact tensioned-beam element (method.md section 5): nodal values are exact
+ * however long the element, so a one-span section reproduces
+ * catana_design_solve (CATANA_METHOD_EXACT) to rounding.
+ *
+ * Coordinates: x along the track from the first support of the section;
+ * heights y up, in one frame for the whole section (the seed case puts the
+ * registration height at y = 0).  SI units throughout.
+ *
+ * The contact wire is continuous, has zero slope at the first and last
+ * support and sits on a steady arm at every support:
+ *   RIGID     held at the registration height;
+ *   FLEXIBLE  pushes up with static_force_N in the design state (its height
+ *             follows from equilibrium) and acts as a spring stiffness_N_m
+ *             about the design state in every analysis.
+ * (CATANA_STEADY_ARM_PINNED is a single-span check case and is refused.)
+ * The messenger is held at the registration height + encumbrance at every
+ * support in the design state (rigid, or a vertical spring at rest there),
+ * moment-free at the first and last support and hinged (a kink allowed) at
+ * interior supports unless messenger_continuous is set.
+ *
+ * Droppers are tension-only links, inextensible or elastic; their own weight
+ * (mass per metre x installed design length) is carried by the messenger and
+ * is a fixed dead load in every analysis; the reported force is the force at
+ * the contact-wire clamp (up on the contact wire).
+ *
+ * Ownership: every *_alloc/solve function that returns an object in *out
+ * hands it to the caller, to be released with the matching _free (which
+ * accepts NULL).  A design copies its input; the input arrays may be freed
+ * after catana_section_design returns.  States and results do not refer to
+ * the design after they are made.
+ */
+#ifndef CATANA_SECTION_H
+#define CATANA_SECTION_H
+
+#include <stddef.h>
+
+#include <catana/design.h>
+#include <catana/status.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum {
+  CATANA_DROPPER_INEXTENSIBLE = 0, /* exact length constraint when taut */
+  CATANA_DROPPER_STIFFNESS,        /* k_d = stiffness_N_m */
+  CATANA_DROPPER_AXIAL_RIGIDITY    /* k_d = axial_rigidity_N / installed length */
+} catana_dropper_model;
+
+typedef struct {
+  double length_m;                  /* > 0 */
+  size_t dropper_count;
+  const double *dropper_position_m; /* from the span's left support, strictly
+                                       increasing, inside (0, length_m) */
+  const double *target_height_m;    /* contact wire at each dropper, y up */
+  catana_dropper_model dropper_model;
+  double dropper_stiffness_N_m;     /* STIFFNESS: > 0 */
+  double dropper_axial_rigidity_N;  /* AXIAL_RIGIDITY: EA > 0 */
+} catana_section_span;
+
+typedef enum {
+  CATANA_MESSENGER_SUPPORT_RIGID = 0,
+  CATANA_MESSENGER_SUPPORT_SPRING
+} catana_messenger_support_model;
+
+typedef struct {
+  double encumbrance_m;        /* messenger above the registration height, > 0 */
+  double contact_height_m;     /* registration height of the contact wire */
+  catana_steady_arm steady_arm; /* RIGID or FLEXIBLE (design.h) */
+  catana_messenger_support_model messenger_support;
+  double messenger_stiffness_N_m; /* SPRING: >= 0 */
+} catana_section_support;
+
+typedef enum {
+  CATANA_ELEMENT_EXACT = 0, /* exact tensioned-beam element (default) */
+  CATANA_ELEMENT_CUBIC      /* Hermite cubic, bending + geometric stiffness */
+} catana_section_element;
+
+typedef struct {
+  double gravity_m_s2;
+  catana_wire contact_wire;   /* design.h: mass, tension, EI (all > 0) */
+  catana_wire messenger_wire;
+  double dropper_mass_kg_m;   /* >= 0 */
+  double clamp_mass_contact_kg;
+  double clamp_mass_messenger_kg;
+  double steady_arm_mass_kg;  /* kept for dynamics: no static effect */
+  int messenger_continuous;   /* 0: hinged at interior supports */
+  size_t span_count;          /* >= 1 */
+  const catana_section_span *spans;       /* span_count */
+  const catana_section_support *supports; /* span_count + 1 */
+  catana_section_element element;
+  double element_length_m; /* CUBIC: largest element (0: nodes only);
+                              EXACT: ignored (no subdivision needed) */
+} catana_section;
+
+/* Nodes closer than this are merged (m). */
+#define CATANA_SECTION_NODE_TOL_M 1e-6
+
+/* CATANA_OK, or CATANA_EINVAL with a message naming the bad field. */
+int catana_section_check(const catana_section *s, catana_error *err);
+
+/* Section coordinate of support i (0..span_count), m. */
+double catana_section_support_x(const catana_section *s, size_t support);
+
+/* ---- Design (form-finding) ------------------------------------------- */
+
+typedef struct catana_section_design catana_section_design;
+
+typedef struct {
+  size_t span;          /* 0-based span index */
+  double position_m;    /* from the span's left support */
+  double x_m;           /* section coordinate */
+  double force_N;       /* up on the contact wire, at its clamp */
+  double contact_height_m;
+  double messenger_height_m;
+  double length_m;             /* installed: messenger - contact height */
+  double unstretched_length_m; /* installed - force / k_d */
+  double stiffness_N_m;        /* k_d used (0: inextensible) */
+  int compressed;              /* 1 where the target needs force_N < 0 */
+} catana_section_dropper;
+
+typedef struct {
+  size_t span_count, dropper_count;
+  const catana_section_dropper *droppers; /* dropper_count, span by span */
+  size_t compressed_count;
+  /* per support (span_count + 1): heights and upward forces on the wires */
+  const double *contact_support_height_m;
+  const double *messenger_support_height_m;
+  const double *steady_arm_force_N;
+  const double *messenger_support_force_N;
+  double total_weight_N;        /* both wires, clamps and droppers */
+  double total_support_force_N; /* steady arms + messenger supports */
+  double contact_wave_speed_m_s;   /* sqrt(T / rhoA) */
+  double messenger_wave_speed_m_s;
+} catana_section_design_summary;
+
+int catana_section_design_solve(const catana_section *s,
+                                catana_section_design **out,
+                                catana_error *err);
+void catana_section_design_free(catana_section_design *d); /* accepts NULL */
+/* Views into the design (valid while it lives). */
+void catana_section_design_get(const catana_section_design *d,
+                               catana_section_design_summary *out);
+const catana_section *catana_section_design_input(const catana_section_design *d);
+
+/* ---- Analysis (dropper lengths fixed) -------------------------------- */
+
+typedef enum { CATANA_WIRE_CONTACT = 0, CATANA_WIRE_MESSENGER = 1 } catana_wire_id;
+
+typedef struct {
+  double contact_tension_change_N;   /* added to the design tension */
+  double messenger_tension_change_N;
+  size_t force_count;                /* point forces on the contact wire */
+  const double *force_x_m;           /* section coordinates, in [0, L] */
+  const double *force_N;             /* up positive (a pantograph uplift) */
+  const double *contact_height_change_m;   /* NULL or span_count + 1: steady
+                                              arm (rigid height or spring base) */
+  const double *messenger_height_change_m; /* NULL or span_count + 1 */
+} catana_section_load;
+
+typedef struct catana_section_state catana_section_state;
+
+typedef struct {
+  size_t dropper_count;
+  const double *force_N;   /* up on the contact wire; 0 when slack */
+  const double *length_m;  /* clamp to clamp, messenger - contact height */
+  const double *contact_height_m;
+  const double *messenger_height_m;
+  const int *slack;        /* 1 where the dropper carries nothing */
+  size_t slack_count;
+  const double *steady_arm_force_N;        /* span_count + 1, up on the wire */
+  const double *messenger_support_force_N; /* span_count + 1, up */
+  const double *contact_support_height_m;
+  const double *messenger_support_height_m;
+  size_t iterations; /* working-set solves of the active-set iteration */
+  double total_load_N;          /* weights minus the point forces */
+  double total_support_force_N; /* steady arms + messenger supports */
+} catana_section_state_summary;
+
+/* The equilibrium under `load` (NULL: the design state itself).  Slack
+ * droppers by a primal active-set iteration; CATANA_ENOCONV if it does not
+ * end within its iteration limit, CATANA_ESINGULAR if the structure is a
+ * mechanism (e.g. every dropper slack over free steady arms). */
+int catana_section_analyse(const catana_section_design *d,
+                           const catana_section_load *load,
+                           catana_section_state **out, catana_error *err);
+void catana_section_state_free(catana_section_state *st); /* accepts NULL */
+void catana_section_state_get(const catana_section_state *st,
+                              catana_section_state_summary *out);
+/* Height of a wire at section coordinate x_m (derivative 0) or its slope
+ * (derivative 1), from the element that holds x_m. */
+double catana_section_state_eval(const catana_section_state *st,
+                                 catana_wire_id wire, double x_m,
+                                 int derivative);
+/* Mid-span sag of span k: registration height at l/2 (linear between the two
+ * supports) minus the contact-wire height there, m (positive down). */
+double catana_section_state_midspan_sag(const catana_section_state *st,
+                                        size_t span);
+
+/* ---- Static elasticity ----------------------------------------------- */
+
+typedef struct {
+  size_t span;     /* 0-based */
+  double force_N;  /* upward force; 0: 100 N */
+  double step_m;   /* station spacing; 0: 0.5 m; stations include 0 and l */
+} catana_elasticity_options;
+
+typedef struct {
+  size_t span;
+  double force_N;
+  size_t station_count;
+  double *x_m;                /* from the span's left support */
+  double *uplift_m;           /* contact-wire uplift under force_N */
+  double *elasticity_m_N;     /* uplift / force_N (nonlinear) */
+  double *linear_elasticity_m_N; /* small-force limit, design working set */
+  size_t *slack_count;        /* slack droppers at each station */
+  size_t iterations;          /* working-set solves over all stations */
+  size_t factorizations;      /* of which needed a new factorization */
+  double max_m_N, min_m_N, mean_m_N, uniformity; /* of elasticity_m_N */
+  double linear_max_m_N, linear_min_m_N, linear_mean_m_N, linear_uniformity;
+} catana_elasticity_result;
+
+int catana_section_elasticity(const catana_section_design *d,
+                              const catana_elasticity_options *opt,
+                              catana_elasticity_result **out,
+                              catana_error *err);
+void catana_elasticity_result_free(catana_elasticity_result *r);
+
+/* ---- Tension sensitivity --------------------------------------------- */
+
+typedef enum {
+  CATANA_TENSION_CONTACT = 1,
+  CATANA_TENSION_MESSENGER = 2,
+  CATANA_TENSION_BOTH = 3
+} catana_tension_wires;
+
+typedef struct {
+  double delta_N;
+  catana_tension_wires wires;
+  size_t span_count;
+  /* per span, m, positive down: coupled model (dropper lengths fixed) ... */
+  double *nominal_sag_m, *minus_sag_m, *plus_sag_m;
+  /* ... and the seed's dead-load model (method.md section 4): each wire
+   * alone, held at its design support heights, the design dropper forces as
+   * fixed loads.  Only the contact wire's sag is reported. */
+  double *deadload_minus_sag_m, *deadload_plus_sag_m;
+  size_t iterations; /* active-set solves of the two coupled states */
+} catana_tension_result;
+
+int catana_section_tension_sensitivity(const catana_section_design *d,
+                                       double delta_N,
+                                       catana_tension_wires wires,
+                                       catana_tension_result **out,
+                                       catana_error *err);
+void catana_tension_result_free(catana_tension_result *r);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,341 @@
+/* The installed catenary with fixed dropper lengths: both wires, droppers as
+ * tension-only links, steady arms and messenger supports as springs at rest
+ * in the design state.  Slack droppers by the primal active-set method for a
+ * strictly convex quadratic programme (Nocedal & Wright, Algorithm 16.3):
+ *
+ *   min  1/2 u^T K u - f^T u + sum_j k_j s_j^2 / 2
+ *   s.t. c_j = s_j + L0_j - (y_m - y_c)_j >= 0   (each dropper)
+ *
+ * s_j is the stretch of an elastic dropper (absent, s_j = 0, when it is
+ * inextensible); a dropper in the working set is taut (c_j = 0), its
+ * multiplier is its force.  docs/section-model.md gives the termination
+ * argument. */
+#include "section/analysis_impl.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/error.h"
+#include "section/element.h"
+
+static int hinge_at(const sec_an *a, size_t node) {
+  long sup = a->mesh.nodes[node].support;
+  return sup > 0 && (size_t)sup < a->mesh.span_count &&
+         !a->d->in.messenger_continuous;
+}
+
+static double dropper_k(const sec_an *a, size_t j) {
+  return a->d->droppers[j].stiffness_N_m;
+}
+
+/* Prescribed and tied DOFs of the working set a->W. */
+static void configure(sec_an *a) {
+  const catana_section_design *d = a->d;
+  const sec_mesh *m = &a->mesh;
+  sec_sys *sys = &a->sys;
+  size_t nn = m->node_count, n = m->span_count;
+  sec_sys_reset(sys);
+  sys->fixed[DOF(0, DOF_CT)] = sys->fixed[DOF(nn - 1, DOF_CT)] = 1;
+  for (size_t i = 0; i < nn; i++)
+    if (!hinge_at(a, i))
+      sys->tie[DOF(i, DOF_MR)] = (long)DOF(i, DOF_ML);
+  for (size_t i = 0; i <= n; i++) {
+    const catana_section_support *su = &d->in.supports[i];
+    if (su->steady_arm.model == CATANA_STEADY_ARM_RIGID) {
+      size_t c = DOF(m->support_node[i], DOF_CY);
+      sys->fixed[c] = 1;
+      sys->off[c] = d->contact_support_height_m[i] + a->dc[i];
+    }
+    if (su->messenger_support == CATANA_MESSENGER_SUPPORT_RIGID) {
+      size_t c = DOF(m->support_node[i], DOF_MY);
+      sys->fixed[c] = 1;
+      sys->off[c] = d->messenger_support_height_m[i] + a->dm[i];
+    }
+  }
+  for (size_t j = 0; j < m->dropper_count; j++)
+    if (a->W[j] && dropper_k(a, j) == 0.0) {
+      size_t node = m->dropper_node[j];
+      sys->tie[DOF(node, DOF_MY)] = (long)DOF(node, DOF_CY);
+      sys->off[DOF(node, DOF_MY)] = d->droppers[j].unstretched_length_m;
+    }
+}
+
+static void assemble(sec_an *a, int matrix) {
+  const catana_section_design *d = a->d;
+  const catana_section *s = &d->in;
+  const sec_mesh *m = &a->mesh;
+  sec_sys *sys = &a->sys;
+  double g = s->gravity_m_s2;
+  double cc = s->clamp_mass_contact_kg * g, cm = s->clamp_mass_messenger_kg * g;
+  sec_sys_zero(sys, matrix);
+  sec_sys_add_wire(sys, &a->cw, 0, matrix);
+  sec_sys_add_wire(sys, &a->mw, 1, matrix);
+  for (size_t i = 0; i < m->node_count; i++)
+    if (a->node_force[i] != 0.0)
+      sec_sys_add_f(sys, DOF(i, DOF_CY), a->node_force[i]);
+  for (size_t i = 0; i <= m->span_count; i++) {
+    const catana_section_support *su = &s->supports[i];
+    size_t node = m->support_node[i];
+    if (su->steady_arm.model == CATANA_STEADY_ARM_FLEXIBLE) {
+      double k = su->steady_arm.stiffness_N_m;
+      sec_sys_add_spring(sys, DOF(node, DOF_CY), k,
+                         d->steady_arm_force_N[i] +
+                             k * (d->contact_support_height_m[i] + a->dc[i]),
+                         matrix);
+    }
+    if (su->messenger_support == CATANA_MESSENGER_SUPPORT_SPRING) {
+      double k = su->messenger_stiffness_N_m;
+      sec_sys_add_spring(sys, DOF(node, DOF_MY), k,
+                         d->messenger_support_force_N[i] +
+                             k * (d->messenger_support_height_m[i] + a->dm[i]),
+                         matrix);
+    }
+  }
+  for (size_t j = 0; j < m->dropper_count; j++) {
+    size_t node = m->dropper_node[j];
+    size_t c = DOF(node, DOF_CY), y = DOF(node, DOF_MY);
+    sec_sys_add_f(sys, c, -cc);
+    sec_sys_add_f(sys, y, -(cm + d->dropper_weight_N[j]));
+    double k = dropper_k(a, j), L0 = d->droppers[j].unstretched_length_m;
+    if (!a->W[j] || k == 0.0)
+      continue;
+    sec_sys_add_K(sys, c, c, k, matrix);
+    sec_sys_add_K(sys, c, y, -k, matrix);
+    sec_sys_add_K(sys, y, c, -k, matrix);
+    sec_sys_add_K(sys, y, y, k, matrix);
+    sec_sys_add_f(sys, c, -k * L0);
+    sec_sys_add_f(sys, y, k * L0);
+  }
+}
+
+static sec_cache_entry *cache_find(sec_an *a) {
+  size_t nd = a->mesh.dropper_count;
+  for (int i = 0; i < SEC_CACHE; i++) {
+    sec_cache_entry *e = &a->cache[i];
+    if (e->W && (nd == 0 || memcmp(e->W, a->W, nd) == 0))
+      return e;
+  }
+  return NULL;
+}
+
+static void cache_store(sec_an *a) {
+  sec_cache_entry *e = &a->cache[0];
+  for (int i = 1; i < SEC_CACHE && e->W; i++)
+    if (!a->cache[i].W || a->cache[i].used < e->used)
+      e = &a->cache[i];
+  size_t nd = a->mesh.dropper_count;
+  size_t size = (a->sys.kd + 1) * a->sys.nfree;
+  if (!e->W)
+    e->W = malloc(nd + 1);
+  if (size > e->size) {
+    free(e->ab);
+    e->ab = malloc(size * sizeof *e->ab);
+    e->size = e->ab ? size : 0;
+  }
+  if (!e->W || !e->ab) /* no memory for the cache: just do not cache */
+    return;
+  memcpy(e->W, a->W, nd);
+  memcpy(e->ab, a->sys.ab, size * sizeof *e->ab);
+  e->used = ++a->clock;
+}
+
+/* Numbers the unknowns of a->W and leaves its factor in a->sys.ab. */
+static int prepare(sec_an *a, catana_error *err) {
+  configure(a);
+  int st = sec_sys_number(&a->sys, &a->mesh, err);
+  if (st)
+    return st;
+  sec_cache_entry *e = cache_find(a);
+  if (e) {
+    memcpy(a->sys.ab, e->ab, (a->sys.kd + 1) * a->sys.nfree * sizeof *e->ab);
+    e->used = ++a->clock;
+    return CATANA_OK;
+  }
+  assemble(a, 1);
+  if ((st = sec_sys_factor(&a->sys, err)))
+    return st;
+  a->factorizations++;
+  cache_store(a);
+  return CATANA_OK;
+}
+
+/* Minimiser on the working set: vs, ss. */
+static int eqp(sec_an *a, catana_error *err) {
+  int st = prepare(a, err);
+  if (st)
+    return st;
+  assemble(a, 0);
+  sec_sys_solve(&a->sys, a->u);
+  sec_sys_expand(&a->sys, a->u, a->vs);
+  for (size_t j = 0; j < a->mesh.dropper_count; j++) {
+    size_t node = a->mesh.dropper_node[j];
+    double e = a->vs[DOF(node, DOF_MY)] - a->vs[DOF(node, DOF_CY)] -
+               a->d->droppers[j].unstretched_length_m;
+    a->ss[j] = a->W[j] && dropper_k(a, j) > 0.0 ? e : 0.0;
+  }
+  a->iterations++;
+  return CATANA_OK;
+}
+
+static double gap(const sec_an *a, const double *v, const double *s, size_t j) {
+  size_t node = a->mesh.dropper_node[j];
+  return s[j] + a->d->droppers[j].unstretched_length_m -
+         (v[DOF(node, DOF_MY)] - v[DOF(node, DOF_CY)]);
+}
+
+/* Dropper forces at a->v: the contact wire's own residual at the clamp. */
+static void forces(sec_an *a) {
+  const sec_mesh *m = &a->mesh;
+  double cc = a->d->in.clamp_mass_contact_kg * a->d->in.gravity_m_s2;
+  memset(a->R, 0, a->sys.ndof * sizeof *a->R);
+  sec_wire_residual(&a->cw, 0, a->v, a->R);
+  for (size_t j = 0; j < m->dropper_count; j++) {
+    size_t node = m->dropper_node[j];
+    if (!a->W[j])
+      a->T[j] = 0.0;
+    else if (dropper_k(a, j) > 0.0)
+      a->T[j] = dropper_k(a, j) * a->s[j];
+    else
+      a->T[j] = a->R[DOF(node, DOF_CY)] + cc - a->node_force[node];
+  }
+}
+
+int sec_an_solve(sec_an *a, catana_error *err) {
+  size_t nd = a->mesh.dropper_count, ndof = a->sys.ndof;
+  size_t limit = 10 * nd + 50, start = a->iterations;
+  double ftol = 1e-9 * fmax(1.0, a->d->summary.total_weight_N / (double)(nd + 1));
+  memset(a->W, 1, nd);
+  int st = eqp(a, err);
+  if (st)
+    return st;
+  memcpy(a->v, a->vs, ndof * sizeof *a->v);
+  memcpy(a->s, a->ss, nd * sizeof *a->s);
+  for (;;) {
+    forces(a);
+    long worst = -1;
+    for (size_t j = 0; j < nd; j++)
+      if (a->W[j] && a->T[j] < -ftol && (worst < 0 || a->T[j] < a->T[worst]))
+        worst = (long)j;
+    if (worst < 0)
+      return CATANA_OK;
+    a->W[worst] = 0;
+    for (;;) { /* step towards the minimiser, adding blocking droppers */
+      if (a->iterations - start >= limit)
+        return catana_fail(err, CATANA_ENOCONV,
+                           "the active-set iteration for slack droppers did "
+                           "not end within %zu solves",
+                           limit);
+      if ((st = eqp(a, err)))
+        return st;
+      double alpha = 1.0;
+      long block = -1;
+      for (size_t j = 0; j < nd; j++) {
+        if (a->W[j])
+          continue;
+        double c0 = gap(a, a->v, a->s, j), c1 = gap(a, a->vs, a->ss, j);
+        if (c1 < -1e-12 && c1 < c0) {
+          double t = c0 > 0.0 ? c0 / (c0 - c1) : 0.0;
+          if (t < alpha)
+            alpha = t, block = (long)j;
+        }
+      }
+      for (size_t k = 0; k < ndof; k++)
+        a->v[k] += alpha * (a->vs[k] - a->v[k]);
+      for (size_t j = 0; j < nd; j++)
+        a->s[j] += alpha * (a->ss[j] - a->s[j]);
+      if (block < 0)
+        break;
+      a->W[block] = 1;
+    }
+  }
+}
+
+int sec_an_unit_response(sec_an *a, size_t p, double *uplift, catana_error *err) {
+  int st = prepare(a, err);
+  if (st)
+    return st;
+  long i = a->sys.idx[DOF(p, DOF_CY)];
+  if (i < 0) {
+    *uplift = 0.0;
+    return CATANA_OK;
+  }
+  memset(a->sys.rhs, 0, a->sys.nfree * sizeof *a->sys.rhs);
+  a->sys.rhs[i] = 1.0;
+  sec_sys_solve(&a->sys, a->u);
+  *uplift = a->u[i];
+  return CATANA_OK;
+}
+
+void sec_an_free(sec_an *a) {
+  if (!a)
+    return;
+  sec_mesh_free(&a->mesh);
+  sec_wire_free(&a->cw);
+  sec_wire_free(&a->mw);
+  sec_sys_free(&a->sys);
+  free(a->node_force);
+  free(a->dc);
+  free(a->dm);
+  free(a->v);
+  free(a->vs);
+  free(a->u);
+  free(a->R);
+  free(a->s);
+  free(a->ss);
+  free(a->T);
+  free(a->W);
+  for (int i = 0; i < SEC_CACHE; i++) {
+    free(a->cache[i].W);
+    free(a->cache[i].ab);
+  }
+  memset(a, 0, sizeof *a);
+}
+
+int sec_an_init(sec_an *a, const catana_section_design *d, const double *extra,
+                size_t extra_count, double contact_dT, double messenger_dT,
+                const double *dc, const double *dm, catana_error *err) {
+  memset(a, 0, sizeof *a);
+  a->d = d;
+  const catana_section *s = &d->in;
+  double Tc = s->contact_wire.tension_N + contact_dT;
+  double Tm = s->messenger_wire.tension_N + messenger_dT;
+  if (!(Tc > 0.0) || !(Tm > 0.0))
+    return catana_fail(err, CATANA_EINVAL,
+                       "tension changes: contact %g N, messenger %g N leave "
+                       "tensions %g N and %g N, expected > 0",
+                       contact_dT, messenger_dT, Tc, Tm);
+  int st = sec_mesh_build(s, extra, extra_count, &a->mesh, err);
+  if (st)
+    return st;
+  if ((st = sec_wire_init(&a->cw, &a->mesh, s->element, &s->contact_wire, Tc,
+                          s->gravity_m_s2, err)) ||
+      (st = sec_wire_init(&a->mw, &a->mesh, s->element, &s->messenger_wire, Tm,
+                          s->gravity_m_s2, err))) {
+    sec_an_free(a);
+    return st;
+  }
+  size_t nn = a->mesh.node_count, nd = a->mesh.dropper_count;
+  size_t n = s->span_count, ndof = DOF(nn, 0);
+  a->node_force = calloc(nn, sizeof(double));
+  a->dc = calloc(n + 1, sizeof(double));
+  a->dm = calloc(n + 1, sizeof(double));
+  a->v = calloc(ndof, sizeof(double));
+  a->vs = calloc(ndof, sizeof(double));
+  a->u = calloc(ndof, sizeof(double));
+  a->R = calloc(ndof, sizeof(double));
+  a->s = calloc(nd + 1, sizeof(double));
+  a->ss = calloc(nd + 1, sizeof(double));
+  a->T = calloc(nd + 1, sizeof(double));
+  a->W = calloc(nd + 1, 1);
+  if (!a->node_force || !a->dc || !a->dm || !a->v || !a->vs || !a->u || !a->R ||
+      !a->s || !a->ss || !a->T || !a->W || sec_sys_alloc(&a->sys, ndof)) {
+    sec_an_free(a);
+    return catana_fail(err, CATANA_ENOMEM, "out of memory for %zu unknowns", ndof);
+  }
+  for (size_t i = 0; i <= n; i++) {
+    a->dc[i] = dc ? dc[i] : 0.0;
+    a->dm[i] = dm ? dm[i] : 0.0;
+  }
+  return CATANA_OK;
+}

@@ -1,0 +1,45 @@
+/* Private: the analysis engine shared by catana_section_analyse, the
+ * elasticity and the tension sensitivity (docs/section-model.md). */
+#ifndef CATANA_SECTION_ANALYSIS_IMPL_H
+#define CATANA_SECTION_ANALYSIS_IMPL_H
+
+#include "section/section_impl.h"
+
+#define SEC_CACHE 8
+
+typedef struct {
+  unsigned char *W; /* working set the factor belongs to (NULL: empty slot) */
+  double *ab;
+  size_t size;
+  unsigned long used;
+} sec_cache_entry;
+
+typedef struct {
+  const catana_section_design *d;
+  sec_mesh mesh;
+  sec_wire cw, mw;
+  sec_sys sys;
+  double *node_force;  /* up on the contact wire, per node */
+  double *dc, *dm;     /* support height changes (span_count + 1) */
+  double *v, *vs, *u, *R; /* DOF vectors */
+  double *s, *ss, *T;  /* per dropper: stretch, at the EQP, force */
+  unsigned char *W;    /* 1: taut (in the working set) */
+  sec_cache_entry cache[SEC_CACHE];
+  unsigned long clock;
+  size_t iterations, factorizations;
+} sec_an;
+
+/* A model of design d on its mesh plus the extra points, at the design
+ * tensions plus the changes, with the support height changes (NULL: 0). */
+int sec_an_init(sec_an *a, const catana_section_design *d, const double *extra,
+                size_t extra_count, double contact_dT, double messenger_dT,
+                const double *dc, const double *dm, catana_error *err);
+void sec_an_free(sec_an *a);
+/* The equilibrium under a->node_force by the active-set iteration, from all
+ * droppers taut.  Leaves the state in a->v, a->W, a->T. */
+int sec_an_solve(sec_an *a, catana_error *err);
+/* Contact-wire response at node p to a unit upward force there, with the
+ * working set a->W (factored, or from the cache). */
+int sec_an_unit_response(sec_an *a, size_t p, double *uplift, catana_error *err);
+
+#endif

@@ -1,0 +1,185 @@
+/* Validation and deep copy of a section. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/error.h"
+#include "section/section_impl.h"
+
+static int positive(double v) { return isfinite(v) && v > 0.0; }
+static int nonnegative(double v) { return isfinite(v) && v >= 0.0; }
+
+static int check_wire(const catana_wire *w, const char *name, catana_error *err) {
+  if (!positive(w->mass_kg_m))
+    return catana_fail(err, CATANA_EINVAL, "%s.mass_kg_m: %g, expected > 0",
+                       name, w->mass_kg_m);
+  if (!positive(w->tension_N))
+    return catana_fail(err, CATANA_EINVAL, "%s.tension_N: %g, expected > 0",
+                       name, w->tension_N);
+  if (!positive(w->bending_stiffness_Nm2))
+    return catana_fail(err, CATANA_EINVAL,
+                       "%s.bending_stiffness_Nm2: %g, expected > 0", name,
+                       w->bending_stiffness_Nm2);
+  return CATANA_OK;
+}
+
+static int check_span(const catana_section_span *sp, size_t i, catana_error *err) {
+  if (!positive(sp->length_m))
+    return catana_fail(err, CATANA_EINVAL,
+                       "spans[%zu].length_m: %g, expected > 0 (spans may "
+                       "neither overlap nor be empty)",
+                       i, sp->length_m);
+  if (sp->dropper_count && (!sp->dropper_position_m || !sp->target_height_m))
+    return catana_fail(err, CATANA_EINVAL,
+                       "spans[%zu]: %zu droppers but NULL arrays", i,
+                       sp->dropper_count);
+  double prev = 0.0, tol = CATANA_SECTION_NODE_TOL_M;
+  for (size_t k = 0; k < sp->dropper_count; k++) {
+    double x = sp->dropper_position_m[k];
+    if (!isfinite(x) || x <= tol || x >= sp->length_m - tol)
+      return catana_fail(err, CATANA_EINVAL,
+                         "spans[%zu].dropper_position_m[%zu]: %g is not inside "
+                         "the span (0, %g): a dropper may not sit on a support",
+                         i, k, x, sp->length_m);
+    if (k > 0 && !(x > prev + tol))
+      return catana_fail(err, CATANA_EINVAL,
+                         "spans[%zu].dropper_position_m[%zu]: %g, expected "
+                         "strictly increasing positions (previous %g)",
+                         i, k, x, prev);
+    if (!isfinite(sp->target_height_m[k]))
+      return catana_fail(err, CATANA_EINVAL,
+                         "spans[%zu].target_height_m[%zu]: %g is not finite", i,
+                         k, sp->target_height_m[k]);
+    prev = x;
+  }
+  switch (sp->dropper_model) {
+  case CATANA_DROPPER_INEXTENSIBLE:
+    break;
+  case CATANA_DROPPER_STIFFNESS:
+    if (!positive(sp->dropper_stiffness_N_m))
+      return catana_fail(err, CATANA_EINVAL,
+                         "spans[%zu].dropper_stiffness_N_m: %g, expected > 0",
+                         i, sp->dropper_stiffness_N_m);
+    break;
+  case CATANA_DROPPER_AXIAL_RIGIDITY:
+    if (!positive(sp->dropper_axial_rigidity_N))
+      return catana_fail(err, CATANA_EINVAL,
+                         "spans[%zu].dropper_axial_rigidity_N: %g, expected > 0",
+                         i, sp->dropper_axial_rigidity_N);
+    break;
+  default:
+    return catana_fail(err, CATANA_EINVAL, "spans[%zu].dropper_model: %d is unknown",
+                       i, (int)sp->dropper_model);
+  }
+  return CATANA_OK;
+}
+
+static int check_support(const catana_section_support *su, size_t i,
+                         catana_error *err) {
+  if (!positive(su->encumbrance_m))
+    return catana_fail(err, CATANA_EINVAL,
+                       "supports[%zu].encumbrance_m: %g, expected > 0", i,
+                       su->encumbrance_m);
+  if (!isfinite(su->contact_height_m))
+    return catana_fail(err, CATANA_EINVAL,
+                       "supports[%zu].contact_height_m: %g is not finite", i,
+                       su->contact_height_m);
+  const catana_steady_arm *a = &su->steady_arm;
+  if (a->model == CATANA_STEADY_ARM_FLEXIBLE) {
+    if (!nonnegative(a->stiffness_N_m))
+      return catana_fail(err, CATANA_EINVAL,
+                         "supports[%zu].steady_arm.stiffness_N_m: %g, expected "
+                         ">= 0",
+                         i, a->stiffness_N_m);
+    if (!isfinite(a->static_force_N))
+      return catana_fail(err, CATANA_EINVAL,
+                         "supports[%zu].steady_arm.static_force_N: %g is not "
+                         "finite",
+                         i, a->static_force_N);
+  } else if (a->model != CATANA_STEADY_ARM_RIGID) {
+    return catana_fail(err, CATANA_EINVAL,
+                       "supports[%zu].steady_arm.model: %d, expected rigid or "
+                       "flexible (pinned is a single-span check case)",
+                       i, (int)a->model);
+  }
+  if (su->messenger_support == CATANA_MESSENGER_SUPPORT_SPRING) {
+    if (!nonnegative(su->messenger_stiffness_N_m))
+      return catana_fail(err, CATANA_EINVAL,
+                         "supports[%zu].messenger_stiffness_N_m: %g, expected "
+                         ">= 0",
+                         i, su->messenger_stiffness_N_m);
+  } else if (su->messenger_support != CATANA_MESSENGER_SUPPORT_RIGID) {
+    return catana_fail(err, CATANA_EINVAL,
+                       "supports[%zu].messenger_support: %d is unknown", i,
+                       (int)su->messenger_support);
+  }
+  return CATANA_OK;
+}
+
+int catana_section_check(const catana_section *s, catana_error *err) {
+  if (!s)
+    return catana_fail(err, CATANA_EINVAL, "section: NULL pointer");
+  if (s->span_count < 1 || !s->spans || !s->supports)
+    return catana_fail(err, CATANA_EINVAL,
+                       "section: %zu spans (expected >= 1, with spans and "
+                       "span_count + 1 supports)",
+                       s->span_count);
+  if (!positive(s->gravity_m_s2))
+    return catana_fail(err, CATANA_EINVAL, "gravity_m_s2: %g, expected > 0",
+                       s->gravity_m_s2);
+  int st;
+  if ((st = check_wire(&s->contact_wire, "contact_wire", err)) ||
+      (st = check_wire(&s->messenger_wire, "messenger_wire", err)))
+    return st;
+  const struct {
+    const char *name;
+    double v;
+  } masses[4] = {{"dropper_mass_kg_m", s->dropper_mass_kg_m},
+                 {"clamp_mass_contact_kg", s->clamp_mass_contact_kg},
+                 {"clamp_mass_messenger_kg", s->clamp_mass_messenger_kg},
+                 {"steady_arm_mass_kg", s->steady_arm_mass_kg}};
+  for (int i = 0; i < 4; i++)
+    if (!nonnegative(masses[i].v))
+      return catana_fail(err, CATANA_EINVAL, "%s: %g, expected >= 0",
+                         masses[i].name, masses[i].v);
+  if (s->element != CATANA_ELEMENT_EXACT && s->element != CATANA_ELEMENT_CUBIC)
+    return catana_fail(err, CATANA_EINVAL, "element: %d is unknown", (int)s->element);
+  if (!nonnegative(s->element_length_m))
+    return catana_fail(err, CATANA_EINVAL, "element_length_m: %g, expected >= 0",
+                       s->element_length_m);
+  for (size_t i = 0; i < s->span_count; i++)
+    if ((st = check_span(&s->spans[i], i, err)))
+      return st;
+  for (size_t i = 0; i <= s->span_count; i++)
+    if ((st = check_support(&s->supports[i], i, err)))
+      return st;
+  return CATANA_OK;
+}
+
+int sec_input_copy(const catana_section *s, catana_section_design *d) {
+  size_t n = s->span_count, nd = 0;
+  for (size_t i = 0; i < n; i++)
+    nd += s->spans[i].dropper_count;
+  d->in = *s;
+  d->spans = malloc(n * sizeof *d->spans);
+  d->supports = malloc((n + 1) * sizeof *d->supports);
+  d->store = malloc((2 * nd + 1) * sizeof *d->store);
+  if (!d->spans || !d->supports || !d->store)
+    return CATANA_ENOMEM;
+  memcpy(d->supports, s->supports, (n + 1) * sizeof *d->supports);
+  double *p = d->store;
+  for (size_t i = 0; i < n; i++) {
+    size_t c = s->spans[i].dropper_count;
+    d->spans[i] = s->spans[i];
+    if (c) {
+      memcpy(p, s->spans[i].dropper_position_m, c * sizeof *p);
+      memcpy(p + c, s->spans[i].target_height_m, c * sizeof *p);
+    }
+    d->spans[i].dropper_position_m = p;
+    d->spans[i].target_height_m = p + c;
+    p += 2 * c;
+  }
+  d->in.spans = d->spans;
+  d->in.supports = d->supports;
+  return CATANA_OK;
+}

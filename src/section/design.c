@@ -1,0 +1,268 @@
+/* Form-finding of a section: the contact wire prescribed at its targets (its
+ * reactions there are the dropper forces), then the messenger under its
+ * weight, the dropper forces, clamps and the droppers' own weight, solved
+ * directly (the weight term rho_d g (y_m - y_c) is a spring on the
+ * messenger).  docs/section-model.md. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/error.h"
+#include "section/section_impl.h"
+
+void catana_section_design_free(catana_section_design *d) {
+  if (!d)
+    return;
+  free(d->spans);
+  free(d->supports);
+  free(d->store);
+  sec_mesh_free(&d->mesh);
+  free(d->droppers);
+  free(d->dropper_weight_N);
+  free(d->contact_support_height_m);
+  free(d->messenger_support_height_m);
+  free(d->steady_arm_force_N);
+  free(d->messenger_support_force_N);
+  free(d);
+}
+
+static int design_alloc(const catana_section *s, catana_section_design **out) {
+  catana_section_design *d = calloc(1, sizeof *d);
+  if (!d)
+    return CATANA_ENOMEM;
+  *out = d;
+  if (sec_input_copy(s, d))
+    return CATANA_ENOMEM;
+  size_t n = s->span_count, nd = 0;
+  for (size_t i = 0; i < n; i++)
+    nd += s->spans[i].dropper_count;
+  d->droppers = calloc(nd + 1, sizeof *d->droppers);
+  d->dropper_weight_N = calloc(nd + 1, sizeof(double));
+  d->contact_support_height_m = calloc(n + 1, sizeof(double));
+  d->messenger_support_height_m = calloc(n + 1, sizeof(double));
+  d->steady_arm_force_N = calloc(n + 1, sizeof(double));
+  d->messenger_support_force_N = calloc(n + 1, sizeof(double));
+  if (!d->droppers || !d->dropper_weight_N || !d->contact_support_height_m ||
+      !d->messenger_support_height_m || !d->steady_arm_force_N ||
+      !d->messenger_support_force_N)
+    return CATANA_ENOMEM;
+  return CATANA_OK;
+}
+
+/* Contact wire alone: y prescribed at the droppers and rigid steady arms,
+ * zero slope at the ends, flexible arms pushing with their static force. */
+static int contact_stage(catana_section_design *d, const sec_wire *cw,
+                         sec_sys *sys, double *u, double *v, double *R,
+                         catana_error *err) {
+  const catana_section *s = &d->in;
+  const sec_mesh *m = &d->mesh;
+  size_t nn = m->node_count, n = s->span_count;
+  double g = s->gravity_m_s2, cc = s->clamp_mass_contact_kg * g;
+  sec_sys_reset(sys);
+  for (size_t i = 0; i < nn; i++)
+    for (int k = DOF_MY; k <= DOF_MR; k++)
+      sys->fixed[DOF(i, k)] = 1;
+  sys->fixed[DOF(0, DOF_CT)] = sys->fixed[DOF(nn - 1, DOF_CT)] = 1;
+  size_t j = 0;
+  for (size_t i = 0; i < n; i++)
+    for (size_t k = 0; k < s->spans[i].dropper_count; k++, j++) {
+      size_t a = DOF(m->dropper_node[j], DOF_CY);
+      sys->fixed[a] = 1;
+      sys->off[a] = s->spans[i].target_height_m[k];
+    }
+  for (size_t i = 0; i <= n; i++)
+    if (s->supports[i].steady_arm.model == CATANA_STEADY_ARM_RIGID) {
+      size_t a = DOF(m->support_node[i], DOF_CY);
+      sys->fixed[a] = 1;
+      sys->off[a] = s->supports[i].contact_height_m;
+    }
+  int st = sec_sys_number(sys, m, err);
+  if (st)
+    return st;
+  sec_sys_zero(sys, 1);
+  sec_sys_add_wire(sys, cw, 0, 1);
+  for (j = 0; j < m->dropper_count; j++)
+    sec_sys_add_f(sys, DOF(m->dropper_node[j], DOF_CY), -cc);
+  for (size_t i = 0; i <= n; i++)
+    if (s->supports[i].steady_arm.model == CATANA_STEADY_ARM_FLEXIBLE)
+      sec_sys_add_f(sys, DOF(m->support_node[i], DOF_CY),
+                    s->supports[i].steady_arm.static_force_N);
+  if ((st = sec_sys_factor(sys, err)))
+    return st;
+  sec_sys_solve(sys, u);
+  sec_sys_expand(sys, u, v);
+  memset(R, 0, sys->ndof * sizeof *R);
+  sec_wire_residual(cw, 0, v, R);
+  for (j = 0; j < m->dropper_count; j++) {
+    size_t node = m->dropper_node[j];
+    d->droppers[j].force_N = R[DOF(node, DOF_CY)] + cc;
+    d->droppers[j].contact_height_m = v[DOF(node, DOF_CY)];
+  }
+  for (size_t i = 0; i <= n; i++) {
+    size_t a = DOF(m->support_node[i], DOF_CY);
+    d->contact_support_height_m[i] = v[a];
+    d->steady_arm_force_N[i] = R[a];
+  }
+  return CATANA_OK;
+}
+
+/* Messenger alone, held at its support heights, hinged at interior supports
+ * unless continuous; the dropper weight rho_d g (y_m - y_c) is a spring. */
+static int messenger_stage(catana_section_design *d, const sec_wire *mw,
+                           sec_sys *sys, double *u, double *v, double *R,
+                           catana_error *err) {
+  const catana_section *s = &d->in;
+  const sec_mesh *m = &d->mesh;
+  size_t nn = m->node_count, n = s->span_count;
+  double g = s->gravity_m_s2, rd = s->dropper_mass_kg_m * g;
+  sec_sys_reset(sys);
+  for (size_t i = 0; i < nn; i++) {
+    sys->fixed[DOF(i, DOF_CY)] = sys->fixed[DOF(i, DOF_CT)] = 1;
+    sys->off[DOF(i, DOF_CY)] = v[DOF(i, DOF_CY)];
+    sys->off[DOF(i, DOF_CT)] = v[DOF(i, DOF_CT)];
+    long sup = m->nodes[i].support;
+    int hinge = sup > 0 && (size_t)sup < n && !s->messenger_continuous;
+    if (!hinge)
+      sys->tie[DOF(i, DOF_MR)] = (long)DOF(i, DOF_ML);
+  }
+  for (size_t i = 0; i <= n; i++) {
+    size_t a = DOF(m->support_node[i], DOF_MY);
+    d->messenger_support_height_m[i] =
+        s->supports[i].contact_height_m + s->supports[i].encumbrance_m;
+    sys->fixed[a] = 1;
+    sys->off[a] = d->messenger_support_height_m[i];
+  }
+  int st = sec_sys_number(sys, m, err);
+  if (st)
+    return st;
+  sec_sys_zero(sys, 1);
+  sec_sys_add_wire(sys, mw, 1, 1);
+  double cm = s->clamp_mass_messenger_kg * g;
+  for (size_t j = 0; j < m->dropper_count; j++) {
+    const catana_section_dropper *dr = &d->droppers[j];
+    sec_sys_add_spring(sys, DOF(m->dropper_node[j], DOF_MY), rd,
+                       -(dr->force_N + cm) + rd * dr->contact_height_m, 1);
+  }
+  if ((st = sec_sys_factor(sys, err)))
+    return st;
+  sec_sys_solve(sys, u);
+  sec_sys_expand(sys, u, v);
+  memset(R, 0, sys->ndof * sizeof *R);
+  sec_wire_residual(mw, 1, v, R);
+  for (size_t i = 0; i <= n; i++)
+    d->messenger_support_force_N[i] = R[DOF(m->support_node[i], DOF_MY)];
+  return CATANA_OK;
+}
+
+/* Lengths, stiffnesses, flags and the summary. */
+static void design_finish(catana_section_design *d, const double *v) {
+  const catana_section *s = &d->in;
+  const sec_mesh *m = &d->mesh;
+  size_t n = s->span_count, j = 0;
+  double g = s->gravity_m_s2, rd = s->dropper_mass_kg_m * g, total = 0.0;
+  catana_section_design_summary *sm = &d->summary;
+  memset(sm, 0, sizeof *sm);
+  for (size_t i = 0; i < n; i++) {
+    const catana_section_span *sp = &s->spans[i];
+    double l = sp->length_m;
+    total += g * l * (s->contact_wire.mass_kg_m + s->messenger_wire.mass_kg_m);
+    for (size_t k = 0; k < sp->dropper_count; k++, j++) {
+      catana_section_dropper *dr = &d->droppers[j];
+      dr->span = i;
+      dr->position_m = sp->dropper_position_m[k];
+      dr->x_m = m->support_x[i] + dr->position_m;
+      dr->messenger_height_m = v[DOF(m->dropper_node[j], DOF_MY)];
+      dr->length_m = dr->messenger_height_m - dr->contact_height_m;
+      if (sp->dropper_model == CATANA_DROPPER_STIFFNESS)
+        dr->stiffness_N_m = sp->dropper_stiffness_N_m;
+      else if (sp->dropper_model == CATANA_DROPPER_AXIAL_RIGIDITY)
+        dr->stiffness_N_m = sp->dropper_axial_rigidity_N / dr->length_m;
+      else
+        dr->stiffness_N_m = 0.0;
+      dr->unstretched_length_m =
+          dr->length_m - (dr->stiffness_N_m > 0.0 ? dr->force_N / dr->stiffness_N_m : 0.0);
+      dr->compressed = dr->force_N < 0.0;
+      sm->compressed_count += (size_t)dr->compressed;
+      d->dropper_weight_N[j] = rd * dr->length_m;
+      total += g * (s->clamp_mass_contact_kg + s->clamp_mass_messenger_kg) +
+               d->dropper_weight_N[j];
+    }
+  }
+  sm->span_count = n;
+  sm->dropper_count = m->dropper_count;
+  sm->droppers = d->droppers;
+  sm->contact_support_height_m = d->contact_support_height_m;
+  sm->messenger_support_height_m = d->messenger_support_height_m;
+  sm->steady_arm_force_N = d->steady_arm_force_N;
+  sm->messenger_support_force_N = d->messenger_support_force_N;
+  sm->total_weight_N = total;
+  for (size_t i = 0; i <= n; i++)
+    sm->total_support_force_N +=
+        d->steady_arm_force_N[i] + d->messenger_support_force_N[i];
+  sm->contact_wave_speed_m_s =
+      catana_wave_speed(s->contact_wire.tension_N, s->contact_wire.mass_kg_m);
+  sm->messenger_wave_speed_m_s =
+      catana_wave_speed(s->messenger_wire.tension_N, s->messenger_wire.mass_kg_m);
+}
+
+static int design_run(catana_section_design *d, catana_error *err) {
+  const catana_section *s = &d->in;
+  int st = sec_mesh_build(s, NULL, 0, &d->mesh, err);
+  if (st)
+    return st;
+  size_t ndof = DOF(d->mesh.node_count, 0);
+  sec_wire cw, mw;
+  sec_sys sys;
+  memset(&cw, 0, sizeof cw);
+  memset(&mw, 0, sizeof mw);
+  double *work = malloc(3 * ndof * sizeof *work);
+  if (!work || sec_sys_alloc(&sys, ndof)) {
+    free(work);
+    return catana_fail(err, CATANA_ENOMEM, "out of memory for %zu unknowns", ndof);
+  }
+  double *u = work, *v = work + ndof, *R = work + 2 * ndof;
+  memset(v, 0, ndof * sizeof *v);
+  if (!(st = sec_wire_init(&cw, &d->mesh, s->element, &s->contact_wire,
+                           s->contact_wire.tension_N, s->gravity_m_s2, err)) &&
+      !(st = sec_wire_init(&mw, &d->mesh, s->element, &s->messenger_wire,
+                           s->messenger_wire.tension_N, s->gravity_m_s2, err)) &&
+      !(st = contact_stage(d, &cw, &sys, u, v, R, err)) &&
+      !(st = messenger_stage(d, &mw, &sys, u, v, R, err)))
+    design_finish(d, v);
+  sec_wire_free(&cw);
+  sec_wire_free(&mw);
+  sec_sys_free(&sys);
+  free(work);
+  return st;
+}
+
+int catana_section_design_solve(const catana_section *s,
+                                catana_section_design **out,
+                                catana_error *err) {
+  if (!out)
+    return catana_fail(err, CATANA_EINVAL, "out: NULL pointer");
+  *out = NULL;
+  int st = catana_section_check(s, err);
+  if (st)
+    return st;
+  catana_section_design *d = NULL;
+  if (design_alloc(s, &d)) {
+    catana_section_design_free(d);
+    return catana_fail(err, CATANA_ENOMEM, "out of memory for the design");
+  }
+  if ((st = design_run(d, err))) {
+    catana_section_design_free(d);
+    return st;
+  }
+  *out = d;
+  return CATANA_OK;
+}
+
+void catana_section_design_get(const catana_section_design *d,
+                               catana_section_design_summary *out) {
+  *out = d->summary;
+}
+
+const catana_section *catana_section_design_input(const catana_section_design *d) {
+  return &d->in;
+}

@@ -1,0 +1,104 @@
+/* Private: the mesh, the banded linear system and the design object of the
+ * coupled section model (docs/section-model.md). */
+#ifndef CATANA_SECTION_IMPL_H
+#define CATANA_SECTION_IMPL_H
+
+#include <stddef.h>
+
+#include <catana/section.h>
+
+/* Degrees of freedom of a node, interleaved so that the band stays narrow:
+ * contact y, contact slope, messenger y, messenger slope on the left and on
+ * the right of the node (different only at a hinge). */
+enum { DOF_CY, DOF_CT, DOF_MY, DOF_ML, DOF_MR, DOF_PER_NODE };
+#define DOF(node, k) ((size_t)(node) * DOF_PER_NODE + (size_t)(k))
+
+typedef struct {
+  double x;     /* section coordinate */
+  long support; /* support index or -1 */
+  long dropper; /* global dropper index or -1 */
+} sec_node;
+
+typedef struct {
+  size_t span_count, dropper_count;
+  double *support_x;     /* span_count + 1 */
+  size_t node_count;
+  sec_node *nodes;
+  size_t *support_node;  /* span_count + 1 */
+  size_t *dropper_node;  /* dropper_count */
+  size_t *dropper_span;  /* dropper_count */
+  size_t *mid_node;      /* span_count */
+} sec_mesh;
+
+/* Builds the nodes of s plus the extra section coordinates (merged with
+ * existing nodes closer than CATANA_SECTION_NODE_TOL_M). */
+int sec_mesh_build(const catana_section *s, const double *extra,
+                   size_t extra_count, sec_mesh *m, catana_error *err);
+void sec_mesh_free(sec_mesh *m);
+/* Node at section coordinate x (within the tolerance), or -1. */
+long sec_mesh_find(const sec_mesh *m, double x);
+
+/* One wire's elements (element e joins nodes e and e + 1). */
+typedef struct {
+  catana_section_element kind;
+  double EI, P, q; /* q: uniform load, up positive (minus the weight) */
+  size_t element_count;
+  double *K; /* 16 per element */
+  double *f; /* 4 per element, for q */
+} sec_wire;
+
+int sec_wire_init(sec_wire *w, const sec_mesh *m, catana_section_element kind,
+                  const catana_wire *wire, double tension_N, double g,
+                  catana_error *err);
+void sec_wire_free(sec_wire *w);
+
+/* The global system after the prescribed and tied DOFs are eliminated:
+ * value(d) = (idx[d] >= 0 ? u[idx[d]] : 0) + off[d]. */
+typedef struct {
+  size_t ndof;
+  unsigned char *fixed; /* prescribed at off[d] */
+  long *tie;            /* master DOF (earlier in the order) or -1 */
+  double *off;
+  long *idx;
+  size_t nfree, kd, cap; /* cap: allocated band doubles */
+  double *ab;            /* LAPACK lower band, (kd + 1) x nfree */
+  double *rhs;
+} sec_sys;
+
+int sec_sys_alloc(sec_sys *s, size_t ndof);
+void sec_sys_free(sec_sys *s);
+void sec_sys_reset(sec_sys *s); /* everything free, no ties */
+/* Numbers the unknowns and sizes the band (elements join neighbours). */
+int sec_sys_number(sec_sys *s, const sec_mesh *m, catana_error *err);
+void sec_sys_zero(sec_sys *s, int matrix);
+void sec_sys_add_K(sec_sys *s, size_t a, size_t b, double v, int matrix);
+void sec_sys_add_f(sec_sys *s, size_t a, double v);
+/* Adds the wire's elements (contact: which = 0, messenger: 1). */
+void sec_sys_add_wire(sec_sys *s, const sec_wire *w, int which, int matrix);
+void sec_sys_add_spring(sec_sys *s, size_t a, double k, double force_at_zero,
+                        int matrix);
+int sec_sys_factor(sec_sys *s, catana_error *err);
+void sec_sys_solve(const sec_sys *s, double *u);
+void sec_sys_expand(const sec_sys *s, const double *u, double *v);
+/* R += K_e v_e - f_e over the wire's elements (the force the rest of the
+ * structure must apply to the wire at each DOF). */
+void sec_wire_residual(const sec_wire *w, int which, const double *v, double *R);
+/* DOFs of element e of a wire. */
+void sec_wire_dofs(int which, size_t e, size_t dofs[4]);
+
+struct catana_section_design {
+  catana_section in; /* deep copy: the pointers below own its arrays */
+  catana_section_span *spans;
+  catana_section_support *supports;
+  double *store;
+  sec_mesh mesh;
+  catana_section_dropper *droppers;
+  double *dropper_weight_N; /* rho_d g L, fixed in every analysis */
+  double *contact_support_height_m, *messenger_support_height_m;
+  double *steady_arm_force_N, *messenger_support_force_N;
+  catana_section_design_summary summary;
+};
+
+int sec_input_copy(const catana_section *s, catana_section_design *d);
+
+#endif

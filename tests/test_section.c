@@ -1,0 +1,732 @@
+/* The coupled section model: design against the exact single-span solver,
+ * equilibrium, the design state reproduced by the analysis, slack droppers,
+ * unequal spans, springs, elastic droppers, bad input, elasticity and the
+ * tension sensitivity. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <cmocka.h>
+
+#include <catana/catana.h>
+
+#include "seed_case.h"
+
+#define MAX_SPANS 12
+
+typedef struct {
+  catana_section sec;
+  catana_section_span spans[MAX_SPANS];
+  catana_section_support supports[MAX_SPANS + 1];
+} section_case;
+
+/* n copies of the seed span (method.md section 3). */
+static void seed_section(section_case *c, size_t n, catana_steady_arm_model arm) {
+  memset(c, 0, sizeof *c);
+  for (size_t i = 0; i < n; i++) {
+    catana_section_span sp = {55.0, 9, seed_positions_m, seed_targets_m,
+                              CATANA_DROPPER_INEXTENSIBLE, 0.0, 0.0};
+    c->spans[i] = sp;
+  }
+  for (size_t i = 0; i <= n; i++) {
+    catana_section_support su = {1.2, 0.0, {arm, 0.0, 0.0},
+                                 CATANA_MESSENGER_SUPPORT_RIGID, 0.0};
+    c->supports[i] = su;
+  }
+  catana_section s = {
+      .gravity_m_s2 = 9.81,
+      .contact_wire = {1.35, 22000.0, 195.0},
+      .messenger_wire = {1.08, 16000.0, 131.7},
+      .dropper_mass_kg_m = 0.117,
+      .clamp_mass_contact_kg = 0.195,
+      .clamp_mass_messenger_kg = 0.165,
+      .steady_arm_mass_kg = 2.0,
+      .span_count = n,
+      .spans = c->spans,
+      .supports = c->supports,
+  };
+  c->sec = s;
+}
+
+static catana_section_design *design_ok(const catana_section *s) {
+  catana_section_design *d = NULL;
+  catana_error err = {{0}};
+  int st = catana_section_design_solve(s, &d, &err);
+  if (st != CATANA_OK)
+    fail_msg("section design failed: %s: %s", catana_strerror(st), err.message);
+  return d;
+}
+
+static catana_section_state *analyse_ok(const catana_section_design *d,
+                                        const catana_section_load *ld) {
+  catana_section_state *st = NULL;
+  catana_error err = {{0}};
+  int rc = catana_section_analyse(d, ld, &st, &err);
+  if (rc != CATANA_OK)
+    fail_msg("analysis failed: %s: %s", catana_strerror(rc), err.message);
+  return st;
+}
+
+static void expect_close(double a, double b, double tol, const char *what) {
+  if (!(fabs(a - b) <= tol))
+    fail_msg("%s: %.12g vs %.12g (|diff| %.3g > %.3g)", what, a, b, fabs(a - b), tol);
+}
+
+/* ---- design against catana_design_solve ------------------------------ */
+
+static void compare_span(const catana_section_design *d, size_t span,
+                         catana_steady_arm_model arm, double *df, double *dl) {
+  catana_design_input in = seed_input(arm);
+  catana_design_result *r = NULL;
+  assert_int_equal(catana_design_solve(&in, &r, NULL), CATANA_OK);
+  catana_section_design_summary sm;
+  catana_section_design_get(d, &sm);
+  *df = *dl = 0.0;
+  for (size_t k = 0; k < 9; k++) {
+    const catana_section_dropper *dr = &sm.droppers[9 * span + k];
+    assert_int_equal(dr->span, span);
+    *df = fmax(*df, fabs(dr->force_N - r->force_N[k]));
+    *dl = fmax(*dl, fabs(dr->length_m - r->length_m[k]));
+    *dl = fmax(*dl, fabs(dr->unstretched_length_m - r->length_m[k]));
+    *dl = fmax(*dl, fabs(dr->messenger_height_m - r->messenger_height_m[k]));
+  }
+  if (span == 0 && sm.span_count == 1) {
+    for (int s = 0; s < 2; s++) {
+      expect_close(sm.steady_arm_force_N[s], r->contact_support_force_N[s], 1e-6,
+                   "steady-arm force");
+      expect_close(sm.messenger_support_force_N[s], r->messenger_support_force_N[s],
+                   1e-6, "messenger support force");
+    }
+    expect_close(sm.contact_support_height_m[0], r->contact_shift_m, 1e-9,
+                 "contact height at the support");
+  }
+  catana_design_result_free(r);
+}
+
+static void one_span_section_should_match_the_exact_span_design(void **state) {
+  (void)state;
+  const catana_steady_arm_model arms[2] = {CATANA_STEADY_ARM_RIGID,
+                                           CATANA_STEADY_ARM_FLEXIBLE};
+  for (int a = 0; a < 2; a++) {
+    section_case c;
+    seed_section(&c, 1, arms[a]);
+    catana_section_design *d = design_ok(&c.sec);
+    double df, dl;
+    compare_span(d, 0, arms[a], &df, &dl);
+    print_message("one span, %s arm: max |dF| %.2e N, max |dL| %.2e m\n",
+                  a ? "flexible" : "rigid", df, dl);
+    assert_true(df < 0.01);
+    assert_true(dl < 5e-5);
+    assert_true(df < 1e-7 && dl < 1e-10); /* the exact element: to rounding */
+    catana_section_design_free(d);
+  }
+}
+
+static void central_span_of_ten_should_match_the_single_span(void **state) {
+  (void)state;
+  const catana_steady_arm_model arms[2] = {CATANA_STEADY_ARM_RIGID,
+                                           CATANA_STEADY_ARM_FLEXIBLE};
+  for (int a = 0; a < 2; a++)
+    for (int cont = 0; cont < 2; cont++) {
+      section_case c;
+      seed_section(&c, 10, arms[a]);
+      c.sec.messenger_continuous = cont;
+      catana_section_design *d = design_ok(&c.sec);
+      double df, dl, dfe, dle;
+      compare_span(d, 4, arms[a], &df, &dl);
+      compare_span(d, 0, arms[a], &dfe, &dle);
+      print_message("10 spans, %s arm, %s messenger: span 5 |dF| %.2e N "
+                    "|dL| %.2e m; span 1 |dF| %.2e N |dL| %.2e m\n",
+                    a ? "flexible" : "rigid", cont ? "continuous" : "hinged", df,
+                    dl, dfe, dle);
+      /* identical symmetric spans: the contact wire's slope vanishes at every
+       * support, so its forces are the single span's in every span */
+      assert_true(df < 1e-6 && dfe < 1e-6);
+      if (!cont) { /* hinged: each messenger span is the pinned single span */
+        assert_true(dl < 1e-9 && dle < 1e-9);
+      } else { /* continuous: zero slope at interior supports lifts it by
+                  about slope / k = a few mm */
+        assert_true(dl > 1e-3 && dl < 1e-2 && dle > 1e-3 && dle < dl);
+      }
+      catana_section_design_free(d);
+    }
+}
+
+static void cubic_elements_should_converge_to_the_exact_design(void **state) {
+  (void)state;
+  section_case c;
+  seed_section(&c, 1, CATANA_STEADY_ARM_RIGID);
+  catana_section_design *d = design_ok(&c.sec);
+  catana_section_design_summary ex;
+  catana_section_design_get(d, &ex);
+  double prev = INFINITY;
+  for (int level = 0; level < 4; level++) {
+    c.sec.element = CATANA_ELEMENT_CUBIC;
+    c.sec.element_length_m = 0.4 / pow(2.0, level);
+    catana_section_design *dc = design_ok(&c.sec);
+    catana_section_design_summary sm;
+    catana_section_design_get(dc, &sm);
+    double e = 0.0, el = 0.0;
+    for (size_t j = 0; j < 9; j++) {
+      e = fmax(e, fabs(sm.droppers[j].force_N - ex.droppers[j].force_N));
+      el = fmax(el, fabs(sm.droppers[j].length_m - ex.droppers[j].length_m));
+    }
+    print_message("cubic h <= %.3f m: max |dF| %.3e N, max |dL| %.3e m\n",
+                  c.sec.element_length_m, e, el);
+    assert_true(e < prev);
+    prev = e;
+    catana_section_design_free(dc);
+  }
+  assert_true(prev < 0.05);
+  catana_section_design_free(d);
+}
+
+/* ---- equilibrium and the design state -------------------------------- */
+
+static void design_should_balance_all_weights(void **state) {
+  (void)state;
+  section_case c;
+  seed_section(&c, 10, CATANA_STEADY_ARM_FLEXIBLE);
+  c.supports[3].steady_arm.static_force_N = 12.5;
+  c.supports[6].steady_arm.model = CATANA_STEADY_ARM_RIGID;
+  catana_section_design *d = design_ok(&c.sec);
+  catana_section_design_summary sm;
+  catana_section_design_get(d, &sm);
+  double rel = fabs(sm.total_support_force_N - sm.total_weight_N) / sm.total_weight_N;
+  print_message("design: weight %.6f N, supports %.6f N, rel %.2e\n",
+                sm.total_weight_N, sm.total_support_force_N, rel);
+  assert_true(rel < 1e-8);
+  /* contact wire alone: droppers + steady arms = wire + contact clamps */
+  double carried = 9.81 * (1.35 * 550.0 + 90 * 0.195), sum = 0.0;
+  for (size_t j = 0; j < sm.dropper_count; j++)
+    sum += sm.droppers[j].force_N;
+  for (size_t i = 0; i <= 10; i++)
+    sum += sm.steady_arm_force_N[i];
+  assert_true(fabs(sum - carried) < 1e-8 * carried);
+  expect_close(sm.steady_arm_force_N[3], 12.5, 1e-9, "flexible arm force");
+  expect_close(sm.contact_support_height_m[6], 0.0, 1e-15, "rigid arm height");
+  expect_close(sm.contact_wave_speed_m_s, sqrt(22000.0 / 1.35), 1e-9, "wave speed");
+  catana_section_design_free(d);
+}
+
+static void analysing_the_design_state_should_reproduce_it(void **state) {
+  (void)state;
+  section_case c;
+  seed_section(&c, 10, CATANA_STEADY_ARM_FLEXIBLE);
+  for (size_t i = 0; i <= 10; i++) {
+    c.supports[i].steady_arm.stiffness_N_m = 2000.0;
+    c.supports[i].messenger_support = CATANA_MESSENGER_SUPPORT_SPRING;
+    c.supports[i].messenger_stiffness_N_m = 5.0e4;
+  }
+  c.supports[0].steady_arm.model = CATANA_STEADY_ARM_RIGID;
+  c.spans[2].dropper_model = CATANA_DROPPER_STIFFNESS;
+  c.spans[2].dropper_stiffness_N_m = 1.0e5;
+  c.spans[7].dropper_model = CATANA_DROPPER_AXIAL_RIGIDITY;
+  c.spans[7].dropper_axial_rigidity_N = 1.2e5;
+  catana_section_design *d = design_ok(&c.sec);
+  catana_section_design_summary ds;
+  catana_section_design_get(d, &ds);
+  catana_section_state *st = analyse_ok(d, NULL);
+  catana_section_state_summary ss;
+  catana_section_state_get(st, &ss);
+  double dy = 0.0, dF = 0.0;
+  for (size_t j = 0; j < ds.dropper_count; j++) {
+    const catana_section_dropper *dr = &ds.droppers[j];
+    dy = fmax(dy, fabs(ss.contact_height_m[j] - c.spans[dr->span].target_height_m[j % 9]));
+    dy = fmax(dy, fabs(catana_section_state_eval(st, CATANA_WIRE_CONTACT, dr->x_m, 0) -
+                       dr->contact_height_m));
+    dy = fmax(dy, fabs(ss.messenger_height_m[j] - dr->messenger_height_m));
+    dF = fmax(dF, fabs(ss.force_N[j] - dr->force_N));
+  }
+  for (size_t i = 0; i <= 10; i++) {
+    dF = fmax(dF, fabs(ss.steady_arm_force_N[i] - ds.steady_arm_force_N[i]));
+    dF = fmax(dF, fabs(ss.messenger_support_force_N[i] - ds.messenger_support_force_N[i]));
+  }
+  print_message("design state re-analysed: max |dy| %.2e m, max |dF| %.2e N, "
+                "%zu solve(s)\n", dy, dF, ss.iterations);
+  assert_true(dy < 1e-5); /* 0.01 mm */
+  assert_true(dF < 1e-6);
+  assert_int_equal(ss.slack_count, 0);
+  assert_int_equal(ss.iterations, 1);
+  /* the stretched elastic droppers: installed = unstretched + F / k */
+  const catana_section_dropper *e = &ds.droppers[2 * 9 + 3];
+  expect_close(e->length_m - e->unstretched_length_m, e->force_N / 1.0e5, 1e-15,
+               "elastic stretch");
+  e = &ds.droppers[7 * 9 + 4];
+  expect_close(e->stiffness_N_m, 1.2e5 / e->length_m, 1e-9, "EA / L");
+  catana_section_state_free(st);
+  catana_section_design_free(d);
+}
+
+/* ---- slack droppers, unequal spans, springs, elastic droppers -------- */
+
+static void large_uplift_should_slacken_several_droppers(void **state) {
+  (void)state;
+  section_case c;
+  seed_section(&c, 10, CATANA_STEADY_ARM_FLEXIBLE);
+  catana_section_design *d = design_ok(&c.sec);
+  catana_section_design_summary ds;
+  catana_section_design_get(d, &ds);
+  double x[2] = {4 * 55.0 + 24.1, 4 * 55.0 + 27.5}, F[2] = {180.0, 260.0};
+  catana_section_load ld = {0};
+  ld.force_count = 2;
+  ld.force_x_m = x;
+  ld.force_N = F;
+  catana_section_state *st = analyse_ok(d, &ld);
+  catana_section_state_summary ss;
+  catana_section_state_get(st, &ss);
+  print_message("uplift 180 N + 260 N: %zu slack droppers, %zu solves, "
+                "uplift at 27.5 m %.2f mm\n", ss.slack_count, ss.iterations,
+                1e3 * (catana_section_state_eval(st, CATANA_WIRE_CONTACT, x[1], 0) + 0.055));
+  assert_true(ss.slack_count >= 2);
+  for (size_t j = 0; j < ss.dropper_count; j++) {
+    double L0 = ds.droppers[j].unstretched_length_m;
+    if (ss.slack[j]) { /* carries nothing, clamps closer than its length */
+      assert_true(ss.force_N[j] == 0.0);
+      assert_true(ss.length_m[j] < L0);
+    } else { /* taut: the inextensible length, a pulling force */
+      assert_true(ss.force_N[j] >= 0.0);
+      expect_close(ss.length_m[j], L0, 1e-12, "taut length");
+    }
+  }
+  double rel = fabs(ss.total_support_force_N - ss.total_load_N) / ss.total_load_N;
+  assert_true(rel < 1e-8);
+  catana_section_state_free(st);
+  catana_section_design_free(d);
+}
+
+static const double pos_b[7] = {3.0, 10.5, 18.0, 24.3, 30.6, 38.1, 45.6};
+static const double tgt_b[7] = {0.0, -0.021, -0.036, -0.041, -0.036, -0.021, 0.0};
+static const double pos_c[11] = {4.1, 9.8, 15.5, 21.2, 26.9, 32.6,
+                                 38.3, 44.0, 49.7, 55.4, 59.6};
+static const double tgt_c[11] = {0.0,    -0.025, -0.043, -0.057, -0.064, -0.066,
+                                 -0.063, -0.055, -0.041, -0.022, 0.0};
+
+static void unequal_spans_should_balance_and_reproduce(void **state) {
+  (void)state;
+  section_case c;
+  seed_section(&c, 3, CATANA_STEADY_ARM_FLEXIBLE);
+  c.spans[1].length_m = 48.6;
+  c.spans[1].dropper_count = 7;
+  c.spans[1].dropper_position_m = pos_b;
+  c.spans[1].target_height_m = tgt_b;
+  c.spans[2].length_m = 63.7;
+  c.spans[2].dropper_count = 11;
+  c.spans[2].dropper_position_m = pos_c;
+  c.spans[2].target_height_m = tgt_c;
+  c.supports[2].contact_height_m = 0.15; /* a raised support */
+  catana_section_design *d = design_ok(&c.sec);
+  catana_section_design_summary ds;
+  catana_section_design_get(d, &ds);
+  assert_int_equal(ds.dropper_count, 27);
+  double rel = fabs(ds.total_support_force_N - ds.total_weight_N) / ds.total_weight_N;
+  assert_true(rel < 1e-8);
+  double sumF = 0.0;
+  for (size_t j = 0; j < 27; j++)
+    sumF += ds.droppers[j].force_N;
+  double carried = 9.81 * (1.35 * (55.0 + 48.6 + 63.7) + 27 * 0.195);
+  assert_true(fabs(sumF - carried) < 1e-8 * carried); /* flexible arms, F_sa 0 */
+  catana_section_state *st = analyse_ok(d, NULL);
+  catana_section_state_summary ss;
+  catana_section_state_get(st, &ss);
+  for (size_t j = 0; j < 27; j++)
+    expect_close(ss.force_N[j], ds.droppers[j].force_N, 1e-6, "re-analysed force");
+  expect_close(ss.contact_height_m[9 + 3], -0.041, 1e-9, "target");
+  /* the first span is no longer the symmetric single span */
+  double df, dl;
+  compare_span(d, 0, CATANA_STEADY_ARM_FLEXIBLE, &df, &dl);
+  print_message("unequal spans: span 1 vs single span |dF| %.3f N |dL| %.3f mm\n",
+                df, 1e3 * dl);
+  assert_true(df > 1e-3);
+  catana_section_state_free(st);
+  catana_section_design_free(d);
+}
+
+/* Linear response at a node of a section, by the elasticity with one
+ * station: a unit-force check of the springs. */
+static double linear_elasticity_at(const catana_section_design *d, size_t span,
+                                   double x) {
+  catana_elasticity_options o = {span, 1.0, x};
+  catana_elasticity_result *r = NULL;
+  catana_error err;
+  int st = catana_section_elasticity(d, &o, &r, &err);
+  if (st)
+    fail_msg("elasticity: %s", err.message);
+  double e = x == 0.0 ? r->linear_elasticity_m_N[0] : r->linear_elasticity_m_N[1];
+  catana_elasticity_result_free(r);
+  return e;
+}
+
+static void spring_steady_arm_should_act_in_parallel(void **state) {
+  (void)state;
+  /* at the support a spring k in parallel: e_k = e_0 / (1 + k e_0) */
+  section_case c;
+  seed_section(&c, 3, CATANA_STEADY_ARM_FLEXIBLE);
+  catana_section_design *d0 = design_ok(&c.sec);
+  double e0 = linear_elasticity_at(d0, 1, 55.0); /* support 2: step 55 */
+  double k = 2375.0;
+  c.supports[2].steady_arm.stiffness_N_m = k;
+  catana_section_design *dk = design_ok(&c.sec);
+  double ek = linear_elasticity_at(dk, 1, 55.0);
+  print_message("at a flexible arm: e0 %.4f mm/N, k %.0f N/m: %.4f mm/N "
+                "(parallel spring %.4f)\n", 1e3 * e0, k, 1e3 * ek,
+                1e3 * e0 / (1 + k * e0));
+  expect_close(ek, e0 / (1.0 + k * e0), 1e-9 * e0, "parallel spring");
+  /* the spring force follows the uplift: F_sa - k dy */
+  double x = 2 * 55.0, F = 40.0;
+  catana_section_load ld = {0};
+  ld.force_count = 1;
+  ld.force_x_m = &x;
+  ld.force_N = &F;
+  catana_section_state *st = analyse_ok(dk, &ld);
+  catana_section_state_summary ss;
+  catana_section_state_get(st, &ss);
+  catana_section_design_summary ds;
+  catana_section_design_get(dk, &ds);
+  double dy = ss.contact_support_height_m[2] - ds.contact_support_height_m[2];
+  expect_close(ss.steady_arm_force_N[2], -k * dy, 1e-6, "arm spring force");
+  assert_true(dy > 0.0);
+  catana_section_state_free(st);
+  catana_section_design_free(d0);
+  catana_section_design_free(dk);
+}
+
+static void elastic_dropper_should_match_the_two_wire_closed_form(void **state) {
+  (void)state;
+  /* One dropper at mid-span, rigid steady arms.  The contact wire alone has
+   * flexibility fc there, the messenger alone fm (exact span solver); a unit
+   * uplift through a dropper of stiffness k moves the contact wire by
+   * fc (fm + 1/k) / (fc + fm + 1/k). */
+  static const double x1[1] = {27.5}, t1[1] = {-0.055};
+  section_case c;
+  seed_section(&c, 1, CATANA_STEADY_ARM_RIGID);
+  c.spans[0].dropper_count = 1;
+  c.spans[0].dropper_position_m = x1;
+  c.spans[0].target_height_m = t1;
+  catana_span cs = {{55.0, 195.0, 22000.0, 1.35},
+                    catana_end_clamped(0.0), catana_end_clamped(0.0)};
+  catana_span ms = {{55.0, 131.7, 16000.0, 1.08},
+                    catana_end_pinned(1.2), catana_end_pinned(1.2)};
+  double one = 1.0;
+  catana_loads ld = {0.0, 1, x1, &one};
+  catana_deflection *dc = NULL, *dm = NULL;
+  assert_int_equal(catana_exact_solve(&cs, &ld, &dc, NULL), CATANA_OK);
+  assert_int_equal(catana_exact_solve(&ms, &ld, &dm, NULL), CATANA_OK);
+  double fc = catana_deflection_eval(dc, 27.5, 0), fm = catana_deflection_eval(dm, 27.5, 0) - 1.2;
+  const double ks[3] = {0.0, 2.0e4, 2.0e3};
+  double prev = 0.0;
+  for (int i = 0; i < 3; i++) {
+    c.spans[0].dropper_model = ks[i] > 0.0 ? CATANA_DROPPER_STIFFNESS : CATANA_DROPPER_INEXTENSIBLE;
+    c.spans[0].dropper_stiffness_N_m = ks[i];
+    catana_section_design *d = design_ok(&c.sec);
+    double e = linear_elasticity_at(d, 0, 27.5);
+    double soft = ks[i] > 0.0 ? 1.0 / ks[i] : 0.0;
+    double ref = fc * (fm + soft) / (fc + fm + soft);
+    print_message("one dropper, k %s %.0f N/m: %.5f mm/N (closed form %.5f)\n",
+                  ks[i] > 0 ? "=" : "inf", ks[i], 1e3 * e, 1e3 * ref);
+    expect_close(e, ref, 1e-9 * ref, "two-wire closed form");
+    assert_true(e > prev); /* a softer dropper lets the wire move more */
+    prev = e;
+    catana_section_design_free(d);
+  }
+  catana_deflection_free(dc);
+  catana_deflection_free(dm);
+}
+
+/* ---- bad input and compressed targets -------------------------------- */
+
+static void expect_einval(const catana_section *s, const char *what) {
+  catana_section_design *d = (catana_section_design *)1;
+  catana_error err = {{0}};
+  int st = catana_section_design_solve(s, &d, &err);
+  if (st != CATANA_EINVAL)
+    fail_msg("%s: status %d, expected EINVAL", what, st);
+  assert_null(d);
+  assert_true(strlen(err.message) > 10);
+}
+
+static void bad_input_should_be_refused(void **state) {
+  (void)state;
+  section_case c;
+  static const double on_support[9] = {0.0, 10.25, 16.0, 21.75, 27.5, 33.25, 39.0, 44.75, 50.5};
+  static const double at_end[9] = {4.5, 10.25, 16.0, 21.75, 27.5, 33.25, 39.0, 44.75, 55.0};
+  static const double unsorted[9] = {4.5, 16.0, 10.25, 21.75, 27.5, 33.25, 39.0, 44.75, 50.5};
+  static const double nan_t[9] = {0, -0.024, NAN, -0.052, -0.055, -0.052, -0.041, -0.024, 0};
+  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  c.spans[1].dropper_position_m = on_support;
+  expect_einval(&c.sec, "dropper on the left support");
+  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  c.spans[0].dropper_position_m = at_end;
+  expect_einval(&c.sec, "dropper on the right support");
+  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  c.spans[0].dropper_position_m = unsorted;
+  expect_einval(&c.sec, "unsorted droppers");
+  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  c.spans[1].length_m = -55.0;
+  expect_einval(&c.sec, "negative span (overlapping supports)");
+  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  c.spans[1].length_m = 0.0;
+  expect_einval(&c.sec, "empty span");
+  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  c.spans[1].length_m = 40.0; /* the droppers run past its end */
+  expect_einval(&c.sec, "droppers beyond the span");
+  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  c.spans[0].target_height_m = nan_t;
+  expect_einval(&c.sec, "NaN target");
+  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  c.sec.contact_wire.tension_N = NAN;
+  expect_einval(&c.sec, "NaN tension");
+  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  c.spans[0].dropper_model = CATANA_DROPPER_STIFFNESS;
+  c.spans[0].dropper_stiffness_N_m = -1e5;
+  expect_einval(&c.sec, "negative dropper stiffness");
+  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  c.spans[0].dropper_model = CATANA_DROPPER_AXIAL_RIGIDITY;
+  expect_einval(&c.sec, "zero axial rigidity");
+  seed_section(&c, 2, CATANA_STEADY_ARM_FLEXIBLE);
+  c.supports[1].steady_arm.stiffness_N_m = -2000.0;
+  expect_einval(&c.sec, "negative steady-arm stiffness");
+  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  c.supports[1].messenger_support = CATANA_MESSENGER_SUPPORT_SPRING;
+  c.supports[1].messenger_stiffness_N_m = -1.0;
+  expect_einval(&c.sec, "negative messenger-support stiffness");
+  seed_section(&c, 2, CATANA_STEADY_ARM_PINNED);
+  expect_einval(&c.sec, "pinned steady arm");
+  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  c.supports[2].encumbrance_m = -1.2;
+  expect_einval(&c.sec, "negative encumbrance");
+  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  c.sec.span_count = 0;
+  expect_einval(&c.sec, "no spans");
+  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  c.sec.dropper_mass_kg_m = -0.1;
+  expect_einval(&c.sec, "negative dropper mass");
+  expect_einval(NULL, "NULL section");
+  assert_int_equal(catana_section_design_solve(&c.sec, NULL, NULL), CATANA_EINVAL);
+
+  /* analysis, elasticity and tension arguments */
+  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  catana_section_design *d = design_ok(&c.sec);
+  catana_section_state *st = NULL;
+  catana_error err;
+  double x = 120.0, F = 10.0, bad = NAN;
+  catana_section_load ld = {0};
+  ld.force_count = 1;
+  ld.force_x_m = &x;
+  ld.force_N = &F;
+  assert_int_equal(catana_section_analyse(d, &ld, &st, &err), CATANA_EINVAL);
+  x = 20.0;
+  ld.force_N = &bad;
+  assert_int_equal(catana_section_analyse(d, &ld, &st, &err), CATANA_EINVAL);
+  catana_section_load lt = {0};
+  lt.contact_tension_change_N = -22000.0;
+  assert_int_equal(catana_section_analyse(d, &lt, &st, &err), CATANA_EINVAL);
+  assert_null(st);
+  catana_elasticity_options o = {2, 0.0, 0.0};
+  catana_elasticity_result *er = NULL;
+  assert_int_equal(catana_section_elasticity(d, &o, &er, &err), CATANA_EINVAL);
+  o.span = 0;
+  o.step_m = -0.5;
+  assert_int_equal(catana_section_elasticity(d, &o, &er, &err), CATANA_EINVAL);
+  catana_tension_result *tr = NULL;
+  assert_int_equal(catana_section_tension_sensitivity(d, -500.0, CATANA_TENSION_BOTH,
+                                                      &tr, &err), CATANA_EINVAL);
+  assert_int_equal(catana_section_tension_sensitivity(d, 500.0, (catana_tension_wires)7,
+                                                      &tr, &err), CATANA_EINVAL);
+  catana_section_design_free(d);
+}
+
+static void compressed_target_should_be_flagged_not_refused(void **state) {
+  (void)state;
+  static const double bump[9] = {0.0, -0.024, -0.041, -0.052, -0.150, -0.052, -0.041, -0.024, 0.0};
+  section_case c;
+  seed_section(&c, 3, CATANA_STEADY_ARM_FLEXIBLE);
+  c.spans[1].target_height_m = bump; /* a dip at mid-span of span 2 */
+  catana_section_design *d = design_ok(&c.sec);
+  catana_section_design_summary ds;
+  catana_section_design_get(d, &ds);
+  print_message("dip target: %zu compressed, F = %.2f N at mid-span\n",
+                ds.compressed_count, ds.droppers[9 + 4].force_N);
+  assert_true(ds.compressed_count >= 1);
+  assert_true(ds.droppers[9 + 4].compressed);
+  assert_true(ds.droppers[9 + 4].force_N < 0.0);
+  size_t count = 0;
+  for (size_t j = 0; j < ds.dropper_count; j++) {
+    assert_int_equal(ds.droppers[j].compressed, ds.droppers[j].force_N < 0.0);
+    count += (size_t)ds.droppers[j].compressed;
+  }
+  assert_int_equal(count, ds.compressed_count);
+  /* installed, that dropper cannot push: the analysis lets it go slack */
+  catana_section_state *st = analyse_ok(d, NULL);
+  catana_section_state_summary ss;
+  catana_section_state_get(st, &ss);
+  assert_true(ss.slack[9 + 4]);
+  catana_section_state_free(st);
+  catana_section_design_free(d);
+}
+
+/* ---- elasticity and tension sensitivity ------------------------------ */
+
+static void elasticity_should_be_symmetric_and_linear_for_small_forces(void **state) {
+  (void)state;
+  section_case c;
+  seed_section(&c, 5, CATANA_STEADY_ARM_RIGID);
+  catana_section_design *d = design_ok(&c.sec);
+  catana_elasticity_options o = {2, 0.0, 0.0};
+  catana_elasticity_result *r = NULL;
+  assert_int_equal(catana_section_elasticity(d, &o, &r, NULL), CATANA_OK);
+  size_t n = r->station_count;
+  assert_int_equal(n, 111);
+  expect_close(r->x_m[0], 0.0, 0.0, "first station");
+  expect_close(r->x_m[n - 1], 55.0, 1e-12, "last station");
+  assert_true(r->linear_elasticity_m_N[0] == 0.0); /* rigid steady arm */
+  assert_true(r->linear_elasticity_m_N[n - 1] == 0.0);
+  assert_true(fabs(r->elasticity_m_N[0]) < 1e-15);
+  for (size_t i = 0; i < n; i++) {
+    double a = r->elasticity_m_N[i], b = r->elasticity_m_N[n - 1 - i];
+    expect_close(a, b, 1e-9 * r->max_m_N, "symmetric elasticity");
+    expect_close(r->linear_elasticity_m_N[i], r->linear_elasticity_m_N[n - 1 - i],
+                 1e-9 * r->linear_max_m_N, "symmetric linear elasticity");
+  }
+  print_message("5 spans rigid arms, span 3, F 100 N: max %.4f min %.4f mean "
+                "%.4f mm/N, U %.3f; linear max %.4f mean %.4f, U %.3f\n",
+                1e3 * r->max_m_N, 1e3 * r->min_m_N, 1e3 * r->mean_m_N,
+                r->uniformity, 1e3 * r->linear_max_m_N, 1e3 * r->linear_mean_m_N,
+                r->linear_uniformity);
+  catana_elasticity_result_free(r);
+  o.force_N = 0.1;
+  assert_int_equal(catana_section_elasticity(d, &o, &r, NULL), CATANA_OK);
+  for (size_t i = 0; i < r->station_count; i++) {
+    expect_close(r->elasticity_m_N[i], r->linear_elasticity_m_N[i],
+                 1e-6 * r->linear_max_m_N, "small force = linear");
+    assert_int_equal(r->slack_count[i], 0);
+  }
+  catana_elasticity_result_free(r);
+  catana_section_design_free(d);
+}
+
+static double seconds(void) {
+  struct timespec t;
+  timespec_get(&t, TIME_UTC);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void ten_span_elasticity_should_be_fast(void **state) {
+  (void)state;
+  section_case c;
+  seed_section(&c, 10, CATANA_STEADY_ARM_FLEXIBLE);
+  for (size_t i = 0; i <= 10; i++)
+    c.supports[i].steady_arm.stiffness_N_m = 2000.0;
+  double t0 = seconds();
+  catana_section_design *d = design_ok(&c.sec);
+  catana_elasticity_result *r = NULL;
+  assert_int_equal(catana_section_elasticity(d, NULL, &r, NULL), CATANA_OK);
+  double t1 = seconds();
+  size_t slack_max = 0;
+  for (size_t i = 0; i < r->station_count; i++)
+    slack_max = r->slack_count[i] > slack_max ? r->slack_count[i] : slack_max;
+  print_message("10 spans, arms 2000 N/m, span %zu, F 100 N: max %.4f min %.4f "
+                "mean %.4f mm/N, U %.3f (linear %.4f..%.4f, U %.3f); up to %zu "
+                "slack; %zu solves, %zu factorizations; design + elasticity "
+                "%.1f ms\n", r->span + 1, 1e3 * r->max_m_N, 1e3 * r->min_m_N,
+                1e3 * r->mean_m_N, r->uniformity, 1e3 * r->linear_min_m_N,
+                1e3 * r->linear_max_m_N, r->linear_uniformity, slack_max,
+                r->iterations, r->factorizations, 1e3 * (t1 - t0));
+  assert_int_equal(r->span, 4);
+  assert_true(r->min_m_N > 0.0);
+  assert_true(r->uniformity > 0.0 && r->uniformity < 1.0);
+  assert_true(t1 - t0 < 1.0);
+  catana_elasticity_result_free(r);
+  catana_section_design_free(d);
+}
+
+static void large_station_force_should_slacken_and_soften(void **state) {
+  (void)state;
+  section_case c;
+  seed_section(&c, 10, CATANA_STEADY_ARM_FLEXIBLE);
+  for (size_t i = 0; i <= 10; i++)
+    c.supports[i].steady_arm.stiffness_N_m = 2000.0;
+  catana_section_design *d = design_ok(&c.sec);
+  catana_elasticity_options o = {4, 300.0, 0.5};
+  catana_elasticity_result *r = NULL;
+  double t0 = seconds();
+  assert_int_equal(catana_section_elasticity(d, &o, &r, NULL), CATANA_OK);
+  double t1 = seconds();
+  size_t with_slack = 0;
+  for (size_t i = 0; i < r->station_count; i++) {
+    with_slack += r->slack_count[i] > 0;
+    /* a slack dropper only removes stiffness: never stiffer than linear */
+    assert_true(r->elasticity_m_N[i] >= r->linear_elasticity_m_N[i] * (1.0 - 1e-9));
+  }
+  print_message("F 300 N: %zu of %zu stations with slack droppers; max %.4f "
+                "mm/N (linear %.4f), U %.3f; %zu solves, %zu factorizations, "
+                "%.1f ms\n", with_slack, r->station_count, 1e3 * r->max_m_N,
+                1e3 * r->linear_max_m_N, r->uniformity, r->iterations,
+                r->factorizations, 1e3 * (t1 - t0));
+  assert_true(with_slack > 10);
+  assert_true(r->max_m_N > r->linear_max_m_N);
+  catana_elasticity_result_free(r);
+  catana_section_design_free(d);
+}
+
+static void tension_sensitivity_should_compare_both_models(void **state) {
+  (void)state;
+  section_case c;
+  seed_section(&c, 10, CATANA_STEADY_ARM_FLEXIBLE);
+  for (size_t i = 0; i <= 10; i++)
+    c.supports[i].steady_arm.stiffness_N_m = 2000.0;
+  catana_section_design *d = design_ok(&c.sec);
+  catana_tension_result *r = NULL;
+  /* no change: every model gives the design's 55 mm */
+  assert_int_equal(catana_section_tension_sensitivity(d, 0.0, CATANA_TENSION_BOTH, &r, NULL),
+                   CATANA_OK);
+  for (size_t i = 0; i < 10; i++) {
+    expect_close(r->nominal_sag_m[i], 0.055, 1e-9, "nominal sag");
+    expect_close(r->minus_sag_m[i], 0.055, 1e-9, "coupled, no change");
+    expect_close(r->deadload_plus_sag_m[i], 0.055, 1e-9, "dead load, no change");
+  }
+  catana_tension_result_free(r);
+  const catana_tension_wires w[3] = {CATANA_TENSION_BOTH, CATANA_TENSION_CONTACT,
+                                     CATANA_TENSION_MESSENGER};
+  const char *names[3] = {"both", "contact", "messenger"};
+  for (int k = 0; k < 3; k++) {
+    assert_int_equal(catana_section_tension_sensitivity(d, 500.0, w[k], &r, NULL),
+                     CATANA_OK);
+    size_t s = 4;
+    print_message("+-500 N on %s, span 5: coupled %.2f / %.2f / %.2f mm (band "
+                  "%.2f mm); dead load %.2f / %.2f mm (band %.2f mm)\n", names[k],
+                  1e3 * r->minus_sag_m[s], 1e3 * r->nominal_sag_m[s],
+                  1e3 * r->plus_sag_m[s], 1e3 * (r->minus_sag_m[s] - r->plus_sag_m[s]),
+                  1e3 * r->deadload_minus_sag_m[s], 1e3 * r->deadload_plus_sag_m[s],
+                  1e3 * (r->deadload_minus_sag_m[s] - r->deadload_plus_sag_m[s]));
+    assert_true(isfinite(r->minus_sag_m[s]) && isfinite(r->deadload_plus_sag_m[s]));
+    catana_tension_result_free(r);
+  }
+  catana_section_design_free(d);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(one_span_section_should_match_the_exact_span_design),
+      cmocka_unit_test(central_span_of_ten_should_match_the_single_span),
+      cmocka_unit_test(cubic_elements_should_converge_to_the_exact_design),
+      cmocka_unit_test(design_should_balance_all_weights),
+      cmocka_unit_test(analysing_the_design_state_should_reproduce_it),
+      cmocka_unit_test(large_uplift_should_slacken_several_droppers),
+      cmocka_unit_test(unequal_spans_should_balance_and_reproduce),
+      cmocka_unit_test(spring_steady_arm_should_act_in_parallel),
+      cmocka_unit_test(elastic_dropper_should_match_the_two_wire_closed_form),
+      cmocka_unit_test(bad_input_should_be_refused),
+      cmocka_unit_test(compressed_target_should_be_flagged_not_refused),
+      cmocka_unit_test(elasticity_should_be_symmetric_and_linear_for_small_forces),
+      cmocka_unit_test(ten_span_elasticity_should_be_fast),
+      cmocka_unit_test(large_station_force_should_slacken_and_soften),
+      cmocka_unit_test(tension_sensitivity_should_compare_both_models),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
