@@ -106,6 +106,66 @@ static void row(const char *what, bench_fn fn, void *arg, int samples,
   fflush(stdout);
 }
 
+/* A section of n copies of the seed span, flexible steady arms of
+ * 2000 N/m, rigid messenger supports, inextensible droppers. */
+typedef struct {
+  catana_section section;
+  catana_section_span *spans;
+  catana_section_support *supports;
+  int with_elasticity;
+} section_arg;
+
+static int section_arg_init(section_arg *a, size_t n, int elasticity) {
+  memset(a, 0, sizeof *a);
+  a->spans = calloc(n, sizeof *a->spans);
+  a->supports = calloc(n + 1, sizeof *a->supports);
+  if (!a->spans || !a->supports)
+    return 1;
+  for (size_t i = 0; i < n; i++) {
+    catana_section_span sp = {55.0, 9, seed_positions_m, seed_targets_m,
+                              CATANA_DROPPER_INEXTENSIBLE, 0.0, 0.0};
+    a->spans[i] = sp;
+  }
+  for (size_t i = 0; i <= n; i++) {
+    catana_section_support su = {1.2, 0.0, {CATANA_STEADY_ARM_FLEXIBLE, 2000.0, 0.0},
+                                 CATANA_MESSENGER_SUPPORT_RIGID, 0.0};
+    a->supports[i] = su;
+  }
+  catana_section s = {.gravity_m_s2 = 9.81,
+                      .contact_wire = {1.35, 22000.0, 195.0},
+                      .messenger_wire = {1.08, 16000.0, 131.7},
+                      .dropper_mass_kg_m = 0.117,
+                      .clamp_mass_contact_kg = 0.195,
+                      .clamp_mass_messenger_kg = 0.165,
+                      .span_count = n,
+                      .spans = a->spans,
+                      .supports = a->supports,
+                      .element = CATANA_ELEMENT_EXACT};
+  a->section = s;
+  a->with_elasticity = elasticity;
+
+  return 0;
+}
+
+static void section_arg_free(section_arg *a) {
+  free(a->spans);
+  free(a->supports);
+}
+
+static int run_section(void *arg) {
+  section_arg *a = arg;
+  catana_section_design *d = NULL;
+  int st = catana_section_design_solve(&a->section, &d, NULL);
+  if (!st && a->with_elasticity) {
+    catana_elasticity_options opt = {(a->section.span_count - 1) / 2, 100.0, 0.5};
+    catana_elasticity_result *e = NULL;
+    st = catana_section_elasticity(d, &opt, &e, NULL);
+    catana_elasticity_result_free(e);
+  }
+  catana_section_design_free(d);
+  return st;
+}
+
 int main(int argc, char **argv) {
   int quick = argc > 1 && strcmp(argv[1], "--quick") == 0;
   int samples = quick ? 5 : 21;
@@ -132,5 +192,32 @@ int main(int argc, char **argv) {
   row("100 modes of the clamped contact wire", run_modes, &a100, samples, target);
   row("2000 modes of the clamped contact wire", run_modes, &a2000,
       quick ? 3 : 7, target);
+
+  printf("\n| coupled section model (exact elements), per call | median |\n|---|---|\n");
+  section_arg one, ten, ten_e;
+  if (section_arg_init(&one, 1, 0) || section_arg_init(&ten, 10, 0) ||
+      section_arg_init(&ten_e, 10, 1))
+    return 1;
+  one.supports[0].steady_arm.model = one.supports[1].steady_arm.model =
+      CATANA_STEADY_ARM_RIGID;
+  row("one seed span, rigid steady arms (the span solver's answer)", run_section,
+      &one, samples, target);
+  row("10 spans: design", run_section, &ten, samples, target);
+  row("10 spans: design + elasticity every 0.5 m over span 5 (111 stations, 100 N)",
+      run_section, &ten_e, samples, target);
+  section_arg_free(&one);
+  section_arg_free(&ten);
+  section_arg_free(&ten_e);
+  printf("\n| spans | design time | per span |\n|---|---|---|\n");
+  const size_t counts[4] = {1, 10, 30, 100};
+  for (int i = 0; i < 4; i++) {
+    section_arg sa;
+    if (section_arg_init(&sa, counts[i], 0))
+      return 1;
+    double t = median_time_s(run_section, &sa, quick ? 3 : 9, target);
+    printf("| %zu | %.3f ms | %.1f us |\n", counts[i], t * 1e3,
+           t * 1e6 / (double)counts[i]);
+    section_arg_free(&sa);
+  }
   return 0;
 }
