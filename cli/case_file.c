@@ -13,6 +13,7 @@
 
 #define PATH_SIZE 160
 #define VALUE_SIZE 64
+#define CATANA_CASE_MAX_SPANS 1000
 
 /* snprintf that truncates on purpose (messages are bounded). */
 static void put(char *out, size_t size, const char *fmt, ...)
@@ -300,20 +301,28 @@ static int number_key(const reader *r, const cJSON *obj, const char *parent,
 static const char *const top_keys[] = {
     "name",         "gravity_m_s2",   "span_length_m", "encumbrance_m",
     "contact_wire", "messenger_wire", "droppers",      "steady_arm",
-    "solver"};
+    "solver",       "spans",          "messenger_support", "messenger"};
 static const char *const wire_keys[] = {"mass_kg_m", "tension_N",
                                         "bending_stiffness_Nm2", "area_mm2",
                                         "youngs_modulus_Pa"};
 static const char *const dropper_keys[] = {
     "positions_m",        "presag_mm",     "midspan_presag_mm",
     "mass_kg_m",          "clamp_mass_contact_kg",
-    "clamp_mass_messenger_kg"};
+    "clamp_mass_messenger_kg", "stiffness_N_m", "axial_rigidity_N"};
+static const char *const span_keys[] = {"length_m", "droppers"};
+static const char *const span_dropper_keys[] = {
+    "positions_m", "presag_mm", "midspan_presag_mm", "stiffness_N_m",
+    "axial_rigidity_N"};
+static const char *const span_count_keys[] = {"count"};
+static const char *const messenger_keys[] = {"continuous"};
+static const char *const messenger_support_keys[] = {"stiffness_N_m"};
 static const char *const steady_arm_keys[] = {"model", "stiffness_N_m",
                                               "static_force_N"};
-static const char *const solver_keys[] = {"method", "modes"};
+static const char *const solver_keys[] = {"method", "modes",
+                                          "element_length_m"};
 static const char *const steady_arm_models[] = {"rigid", "pinned",
                                                 "flexible"};
-static const char *const methods[] = {"exact", "modal"};
+static const char *const methods[] = {"exact", "modal", "fem"};
 
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
 
@@ -377,9 +386,11 @@ static int read_name(const reader *r, const cJSON *root, const char *fallback,
   return CATANA_OK;
 }
 
-/* droppers.positions_m: strictly increasing, strictly inside (0, l). */
-static int read_positions(const reader *r, const cJSON *obj, catana_case *c) {
-  const char *path = "droppers.positions_m";
+/* PREFIX.positions_m: strictly increasing, strictly inside (0, l). */
+static int read_positions(const reader *r, const cJSON *obj,
+                          const char *prefix, catana_case_span *c) {
+  char path[PATH_SIZE];
+  join_key(path, prefix, "positions_m");
   const cJSON *arr = cJSON_GetObjectItemCaseSensitive(obj, "positions_m");
   if (!arr)
     return fail(r, CATANA_EINVAL, path,
@@ -399,7 +410,7 @@ static int read_positions(const reader *r, const cJSON *obj, catana_case *c) {
       !c->target_height_m)
     return fail(r, CATANA_ENOMEM, path, "out of memory");
   char l[VALUE_SIZE];
-  format_plain(l, c->span_length_m);
+  format_plain(l, c->length_m);
   size_t i = 0;
   for (const cJSON *e = arr->child; e; e = e->next, ++i) {
     char p[PATH_SIZE], s[VALUE_SIZE], q[VALUE_SIZE];
@@ -409,7 +420,7 @@ static int read_positions(const reader *r, const cJSON *obj, catana_case *c) {
     if (st)
       return st;
     format_real(s, x);
-    if (!(x > 0.0 && x < c->span_length_m))
+    if (!(x > 0.0 && x < c->length_m))
       return fail(r, CATANA_EINVAL, p, "%s is outside the span (0, %s)", s, l);
     if (i > 0 && !(x > c->dropper_position_m[i - 1])) {
       format_real(q, c->dropper_position_m[i - 1]);
@@ -429,16 +440,17 @@ static int read_positions(const reader *r, const cJSON *obj, catana_case *c) {
 }
 
 static int read_presag_list(const reader *r, const cJSON *arr,
-                            catana_case *c) {
-  const char *path = "droppers.presag_mm";
+                            const char *prefix, catana_case_span *c) {
+  char path[PATH_SIZE];
+  join_key(path, prefix, "presag_mm");
   if (!cJSON_IsArray(arr))
     return fail_type(r, path, arr, "an array of sags in mm, one per dropper");
   int n = cJSON_GetArraySize(arr);
   if ((size_t)n != c->dropper_count)
     return fail(r, CATANA_EINVAL, path,
-                "%d values for %zu droppers (droppers.positions_m); give one "
+                "%d values for %zu droppers (%s.positions_m); give one "
                 "sag per dropper",
-                n, c->dropper_count);
+                n, c->dropper_count, prefix);
   size_t i = 0;
   for (const cJSON *e = arr->child; e; e = e->next, ++i) {
     char p[PATH_SIZE];
@@ -458,8 +470,9 @@ static int read_presag_list(const reader *r, const cJSON *arr,
  * down (seed Eq. 18, method.md section 4: for an asymmetric layout its
  * vertex is not at l/2). */
 static int read_presag_midspan(const reader *r, const cJSON *item,
-                               catana_case *c) {
-  const char *path = "droppers.midspan_presag_mm";
+                               const char *prefix, catana_case_span *c) {
+  char path[PATH_SIZE];
+  join_key(path, prefix, "midspan_presag_mm");
   double h_mm = 0.0;
   int st = number_value(r, item, path, ANY_FINITE,
                         "mid-span sag in mm, positive down", &h_mm);
@@ -467,7 +480,7 @@ static int read_presag_midspan(const reader *r, const cJSON *item,
     return st;
   size_t n = c->dropper_count;
   double x1 = c->dropper_position_m[0], xn = c->dropper_position_m[n - 1];
-  double xm = 0.5 * c->span_length_m;
+  double xm = 0.5 * c->length_m;
   if (!(x1 < xm && xm < xn)) {
     char a[VALUE_SIZE], b[VALUE_SIZE], m[VALUE_SIZE];
     format_plain(a, x1);
@@ -490,32 +503,106 @@ static int read_presag_midspan(const reader *r, const cJSON *item,
   return CATANA_OK;
 }
 
-static int read_droppers(const reader *r, const cJSON *root, catana_case *c) {
+/* Dropper stiffness: PREFIX.stiffness_N_m or PREFIX.axial_rigidity_N (at
+ * most one); absent keeps *sp's model (inherited, or inextensible). */
+static int read_dropper_stiffness(const reader *r, const cJSON *obj,
+                                  const char *prefix, catana_case_span *sp) {
+  const cJSON *k = cJSON_GetObjectItemCaseSensitive(obj, "stiffness_N_m");
+  const cJSON *ea = cJSON_GetObjectItemCaseSensitive(obj, "axial_rigidity_N");
+  if (k && ea)
+    return fail(r, CATANA_EINVAL, prefix,
+                "both stiffness_N_m and axial_rigidity_N are given; give at "
+                "most one of the two (absent: inextensible droppers)");
   int st = CATANA_OK;
-  const cJSON *obj = required_object(r, root, "droppers", &st);
-  if (st)
-    return st;
-  st = check_object(r, obj, "droppers", dropper_keys, COUNT(dropper_keys));
-  if (!st)
-    st = read_positions(r, obj, c);
+  if (k) {
+    st = number_key(r, obj, prefix, "stiffness_N_m", 1, 0, POSITIVE,
+                    "dropper stiffness in N/m", &sp->dropper_stiffness_N_m,
+                    NULL);
+    sp->dropper_model = CATANA_DROPPER_STIFFNESS;
+    sp->dropper_axial_rigidity_N = 0.0;
+  } else if (ea) {
+    st = number_key(r, obj, prefix, "axial_rigidity_N", 1, 0, POSITIVE,
+                    "dropper axial rigidity EA in N",
+                    &sp->dropper_axial_rigidity_N, NULL);
+    sp->dropper_model = CATANA_DROPPER_AXIAL_RIGIDITY;
+    sp->dropper_stiffness_N_m = 0.0;
+  }
+  return st;
+}
+
+/* The layout of one span: PREFIX.positions_m and one of PREFIX.presag_mm /
+ * PREFIX.midspan_presag_mm, into sp (whose length_m is set). */
+static int read_layout(const reader *r, const cJSON *obj, const char *prefix,
+                       catana_case_span *sp) {
+  int st = read_positions(r, obj, prefix, sp);
   if (st)
     return st;
   const cJSON *list = cJSON_GetObjectItemCaseSensitive(obj, "presag_mm");
   const cJSON *mid = cJSON_GetObjectItemCaseSensitive(obj, "midspan_presag_mm");
   if (list && mid)
-    return fail(r, CATANA_EINVAL, "droppers",
+    return fail(r, CATANA_EINVAL, prefix,
                 "both presag_mm and midspan_presag_mm are given; give exactly "
                 "one of the two");
   if (!list && !mid)
-    return fail(r, CATANA_EINVAL, "droppers",
+    return fail(r, CATANA_EINVAL, prefix,
                 "neither presag_mm nor midspan_presag_mm is given; give "
                 "exactly one (the sag at each dropper in mm, or the mid-span "
                 "pre-sag in mm)");
-  st = list ? read_presag_list(r, list, c) : read_presag_midspan(r, mid, c);
-  for (size_t i = 0; !st && i < c->dropper_count; ++i) {
-    c->target_sag_m[i] = c->target_sag_mm[i] * 1e-3;
-    c->target_height_m[i] = -c->target_sag_m[i];
+  st = list ? read_presag_list(r, list, prefix, sp)
+            : read_presag_midspan(r, mid, prefix, sp);
+  for (size_t i = 0; !st && i < sp->dropper_count; ++i) {
+    sp->target_sag_m[i] = sp->target_sag_mm[i] * 1e-3;
+    sp->target_height_m[i] = -sp->target_sag_m[i];
   }
+  return st;
+}
+
+static void free_span_arrays(catana_case_span *sp) {
+  free(sp->dropper_position_m);
+  free(sp->target_sag_mm);
+  free(sp->target_sag_m);
+  free(sp->target_height_m);
+  sp->dropper_position_m = sp->target_sag_mm = sp->target_sag_m =
+      sp->target_height_m = NULL;
+}
+
+/* `layout`: the top-level droppers hold the span's layout (no spans list). */
+static int read_droppers(const reader *r, const cJSON *root, int layout,
+                         catana_case *c, catana_case_span *top) {
+  int st = CATANA_OK;
+  const cJSON *obj = required_object(r, root, "droppers", &st);
+  if (st)
+    return st;
+  st = check_object(r, obj, "droppers", dropper_keys, COUNT(dropper_keys));
+  if (st)
+    return st;
+  if (layout) {
+    top->length_m = c->span_length_m;
+    st = read_layout(r, obj, "droppers", top);
+    /* the case keeps the top-level span's arrays (freed with the case) */
+    c->dropper_count = top->dropper_count;
+    c->dropper_position_m = top->dropper_position_m;
+    c->target_sag_mm = top->target_sag_mm;
+    c->target_sag_m = top->target_sag_m;
+    c->target_height_m = top->target_height_m;
+    c->presag_form = top->presag_form;
+    c->midspan_presag_m = top->midspan_presag_m;
+    if (st)
+      return st;
+  } else {
+    static const char *const layout_keys[] = {"positions_m", "presag_mm",
+                                              "midspan_presag_mm"};
+    for (size_t i = 0; i < COUNT(layout_keys); ++i)
+      if (cJSON_GetObjectItemCaseSensitive(obj, layout_keys[i])) {
+        char p[PATH_SIZE];
+        join_key(p, "droppers", layout_keys[i]);
+        return fail(r, CATANA_EINVAL, p,
+                    "given with a \"spans\" list; each span gives its own "
+                    "droppers.%s (spans[K].droppers)",
+                    layout_keys[i]);
+      }
+  }
+  st = read_dropper_stiffness(r, obj, "droppers", top);
   if (!st)
     st = number_key(r, obj, "droppers", "mass_kg_m", 1, 0, NON_NEGATIVE,
                     "dropper mass per metre in kg/m", &c->dropper_mass_kg_m,
@@ -627,6 +714,20 @@ static int read_solver(const reader *r, const cJSON *root, catana_case *c) {
   if (st)
     return st;
   c->method = method == 1 ? CATANA_METHOD_MODAL : CATANA_METHOD_EXACT;
+  c->method_fem = method == 2;
+  const cJSON *el = cJSON_GetObjectItemCaseSensitive(obj, "element_length_m");
+  if (el && !c->method_fem)
+    return fail(r, CATANA_EINVAL, "solver.element_length_m",
+                "given for method \"%s\"; only the \"fem\" method (the "
+                "section model) takes it",
+                methods[method]);
+  if (el) {
+    st = number_key(r, obj, "solver", "element_length_m", 1, 0, NON_NEGATIVE,
+                    "largest Hermite cubic element in m; 0: the exact element",
+                    &c->element_length_m, NULL);
+    if (st)
+      return st;
+  }
   const cJSON *item = cJSON_GetObjectItemCaseSensitive(obj, "modes");
   if (!item)
     return CATANA_OK;
@@ -651,15 +752,136 @@ static int read_solver(const reader *r, const cJSON *root, catana_case *c) {
   return CATANA_OK;
 }
 
+/* "spans": {"count": N} or [{"length_m": ..., "droppers": {...}}, ...]. */
+static int read_spans_form(const reader *r, const cJSON *root,
+                           catana_case *c) {
+  const cJSON *item = cJSON_GetObjectItemCaseSensitive(root, "spans");
+  c->spans_form = CATANA_CASE_SPANS_NONE;
+  c->span_count = 1;
+  if (!item)
+    return CATANA_OK;
+  if (cJSON_IsArray(item)) {
+    int n = cJSON_GetArraySize(item);
+    if (n < 1)
+      return fail(r, CATANA_EINVAL, "spans",
+                  "[] is empty; expected at least one span {\"length_m\": ..., "
+                  "\"droppers\": {...}}");
+    c->spans_form = CATANA_CASE_SPANS_LIST;
+    c->span_count = (size_t)n;
+    return CATANA_OK;
+  }
+  if (!cJSON_IsObject(item))
+    return fail_type(r, "spans", item,
+                     "an array of spans or an object {\"count\": N}");
+  int st = check_object(r, item, "spans", span_count_keys,
+                        COUNT(span_count_keys));
+  if (st)
+    return st;
+  const cJSON *n = cJSON_GetObjectItemCaseSensitive(item, "count");
+  char expected[80];
+  put(expected, sizeof expected, "an integer in [1, %d] (copies of the span)",
+      CATANA_CASE_MAX_SPANS);
+  if (!n)
+    return fail(r, CATANA_EINVAL, "spans.count", "missing; required: %s",
+                expected);
+  if (!cJSON_IsNumber(n))
+    return fail_type(r, "spans.count", n, expected);
+  double v = n->valuedouble;
+  char text[VALUE_SIZE];
+  format_plain(text, v);
+  if (!(v >= 1.0 && v <= (double)CATANA_CASE_MAX_SPANS) || v != floor(v))
+    return fail(r, CATANA_EINVAL, "spans.count",
+                "%s is not allowed; expected %s", text, expected);
+  c->spans_form = CATANA_CASE_SPANS_COUNT;
+  c->span_count = (size_t)v;
+  return CATANA_OK;
+}
+
+/* spans[k] of a list: its own length and layout; the stiffness defaults to
+ * the top-level droppers'. */
+static int read_span_list(const reader *r, const cJSON *root,
+                          catana_case *c) {
+  const cJSON *arr = cJSON_GetObjectItemCaseSensitive(root, "spans");
+  size_t k = 0;
+  for (const cJSON *e = arr->child; e; e = e->next, ++k) {
+    char p[PATH_SIZE], dp[PATH_SIZE];
+    join_index(p, "spans", k);
+    int st = check_object(r, e, p, span_keys, COUNT(span_keys));
+    catana_case_span *sp = &c->spans[k];
+    sp->owns = 1;
+    if (!st)
+      st = number_key(r, e, p, "length_m", 1, 0, POSITIVE, "span length in m",
+                      &sp->length_m, NULL);
+    if (st)
+      return st;
+    join_key(dp, p, "droppers");
+    const cJSON *d = cJSON_GetObjectItemCaseSensitive(e, "droppers");
+    if (!d)
+      return fail(r, CATANA_EINVAL, dp,
+                  "missing; required: a JSON object {\"positions_m\": [...], "
+                  "\"presag_mm\": [...]}");
+    st = check_object(r, d, dp, span_dropper_keys, COUNT(span_dropper_keys));
+    if (!st)
+      st = read_layout(r, d, dp, sp);
+    if (!st)
+      st = read_dropper_stiffness(r, d, dp, sp);
+    if (st)
+      return st;
+  }
+  return CATANA_OK;
+}
+
+static int read_messenger(const reader *r, const cJSON *root,
+                          catana_case *c) {
+  const cJSON *obj = cJSON_GetObjectItemCaseSensitive(root, "messenger");
+  int st = CATANA_OK;
+  if (obj) {
+    st = check_object(r, obj, "messenger", messenger_keys,
+                      COUNT(messenger_keys));
+    const cJSON *cont = st ? NULL : cJSON_GetObjectItemCaseSensitive(obj, "continuous");
+    if (cont && !cJSON_IsBool(cont))
+      return fail_type(r, "messenger.continuous", cont,
+                       "true or false (continuous over interior supports; "
+                       "default false: hinged)");
+    c->messenger_continuous = cont && cJSON_IsTrue(cont);
+  }
+  if (st)
+    return st;
+  obj = cJSON_GetObjectItemCaseSensitive(root, "messenger_support");
+  if (!obj)
+    return CATANA_OK;
+  st = check_object(r, obj, "messenger_support", messenger_support_keys,
+                    COUNT(messenger_support_keys));
+  if (!st)
+    st = number_key(r, obj, "messenger_support", "stiffness_N_m", 1, 0,
+                    NON_NEGATIVE, "vertical stiffness of the messenger support "
+                    "in N/m (absent: rigid)",
+                    &c->messenger_stiffness_N_m, NULL);
+  c->messenger_spring = 1;
+  return st;
+}
+
 static int read_case(const reader *r, const cJSON *root, const char *fallback,
                      catana_case *c) {
   int st = check_object(r, root, "", top_keys, COUNT(top_keys));
   if (!st)
     st = read_name(r, root, fallback, c);
   if (!st)
+    st = read_spans_form(r, root, c);
+  if (st)
+    return st;
+  int list = c->spans_form == CATANA_CASE_SPANS_LIST;
+  c->spans = calloc(c->span_count, sizeof *c->spans);
+  if (!c->spans)
+    return fail(r, CATANA_ENOMEM, "spans", "out of memory");
+  if (!st)
     st = number_key(r, root, "", "gravity_m_s2", 0, 9.81, POSITIVE,
                     "gravity in m/s^2", &c->gravity_m_s2, NULL);
-  if (!st)
+  if (!st && list && cJSON_GetObjectItemCaseSensitive(root, "span_length_m"))
+    st = fail(r, CATANA_EINVAL, "span_length_m",
+              "given with a \"spans\" list; each span gives its own length_m "
+              "(spans[K].length_m)");
+  else if (!st && !list)
     st = number_key(r, root, "", "span_length_m", 1, 0, POSITIVE,
                     "span length in m", &c->span_length_m, NULL);
   if (!st)
@@ -671,10 +893,21 @@ static int read_case(const reader *r, const cJSON *root, const char *fallback,
     st = read_wire(r, root, "contact_wire", &c->contact_wire);
   if (!st)
     st = read_wire(r, root, "messenger_wire", &c->messenger_wire);
+  catana_case_span top = {0};
   if (!st)
-    st = read_droppers(r, root, c);
+    st = read_droppers(r, root, !list, c, &top);
+  if (!st) {
+    for (size_t k = 0; k < c->span_count; ++k) {
+      c->spans[k] = top;
+      c->spans[k].owns = 0;
+    }
+  }
+  if (!st && list)
+    st = read_span_list(r, root, c);
   if (!st)
     st = read_steady_arm(r, root, c);
+  if (!st)
+    st = read_messenger(r, root, c);
   if (!st)
     st = read_solver(r, root, c);
   return st;
@@ -916,6 +1149,10 @@ void catana_case_free(catana_case *c) {
   free(c->target_sag_mm);
   free(c->target_sag_m);
   free(c->target_height_m);
+  for (size_t k = 0; c->spans && k < c->span_count; ++k)
+    if (c->spans[k].owns)
+      free_span_arrays(&c->spans[k]);
+  free(c->spans);
   free(c);
 }
 
@@ -956,4 +1193,68 @@ const char *catana_case_steady_arm_name(catana_steady_arm_model model) {
 
 const char *catana_case_method_name(catana_method method) {
   return method == CATANA_METHOD_MODAL ? "modal" : "exact";
+}
+
+/* ---- the section (issue 3) ---------------------------------------------- */
+
+int catana_case_section_input(const catana_case *c, catana_case_section *out,
+                              catana_error *err) {
+  reader r = {c->source, err};
+  memset(out, 0, sizeof *out);
+  if (c->steady_arm.model == CATANA_STEADY_ARM_PINNED)
+    return fail(&r, CATANA_EINVAL, "steady_arm.model",
+                "\"pinned\" is a single-span check case; the section model "
+                "takes \"rigid\" or \"flexible\"");
+  size_t n = c->span_count;
+  out->spans = calloc(n, sizeof *out->spans);
+  out->supports = calloc(n + 1, sizeof *out->supports);
+  if (!out->spans || !out->supports) {
+    catana_case_section_free(out);
+    return fail(&r, CATANA_ENOMEM, NULL, "out of memory");
+  }
+  for (size_t k = 0; k < n; ++k) {
+    const catana_case_span *sp = &c->spans[k];
+    catana_section_span *o = &out->spans[k];
+    o->length_m = sp->length_m;
+    o->dropper_count = sp->dropper_count;
+    o->dropper_position_m = sp->dropper_position_m;
+    o->target_height_m = sp->target_height_m;
+    o->dropper_model = sp->dropper_model;
+    o->dropper_stiffness_N_m = sp->dropper_stiffness_N_m;
+    o->dropper_axial_rigidity_N = sp->dropper_axial_rigidity_N;
+  }
+  for (size_t i = 0; i <= n; ++i) {
+    catana_section_support *o = &out->supports[i];
+    o->encumbrance_m = c->encumbrance_m;
+    o->contact_height_m = 0.0;
+    o->steady_arm = c->steady_arm;
+    o->messenger_support = c->messenger_spring ? CATANA_MESSENGER_SUPPORT_SPRING
+                                               : CATANA_MESSENGER_SUPPORT_RIGID;
+    o->messenger_stiffness_N_m = c->messenger_stiffness_N_m;
+  }
+  catana_section *s = &out->section;
+  s->gravity_m_s2 = c->gravity_m_s2;
+  s->contact_wire = design_wire(&c->contact_wire);
+  s->messenger_wire = design_wire(&c->messenger_wire);
+  s->dropper_mass_kg_m = c->dropper_mass_kg_m;
+  s->clamp_mass_contact_kg = c->clamp_mass_contact_kg;
+  s->clamp_mass_messenger_kg = c->clamp_mass_messenger_kg;
+  s->steady_arm_mass_kg = 0.0;
+  s->messenger_continuous = c->messenger_continuous;
+  s->span_count = n;
+  s->spans = out->spans;
+  s->supports = out->supports;
+  s->element = c->element_length_m > 0.0 ? CATANA_ELEMENT_CUBIC
+                                         : CATANA_ELEMENT_EXACT;
+  s->element_length_m = c->element_length_m;
+  return CATANA_OK;
+}
+
+void catana_case_section_free(catana_case_section *s) {
+  if (!s)
+    return;
+  free(s->spans);
+  free(s->supports);
+  s->spans = NULL;
+  s->supports = NULL;
 }

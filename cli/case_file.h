@@ -18,6 +18,7 @@
 #include <stddef.h>
 
 #include <catana/design.h>
+#include <catana/section.h>
 #include <catana/status.h>
 
 /* Files larger than this are refused (CATANA_ERANGE) before parsing. */
@@ -37,6 +38,29 @@ typedef enum {
   CATANA_CASE_PRESAG_LIST,   /* droppers.presag_mm */
   CATANA_CASE_PRESAG_MIDSPAN /* droppers.midspan_presag_mm */
 } catana_case_presag_form;
+
+/* One span of a section (issue 3).  For a single-span file and for
+ * "spans": {"count": N} every span shares the top-level arrays (owns = 0). */
+typedef struct {
+  double length_m;
+  size_t dropper_count;
+  double *dropper_position_m;
+  double *target_sag_mm;
+  double *target_sag_m;
+  double *target_height_m;
+  catana_case_presag_form presag_form;
+  double midspan_presag_m;
+  catana_dropper_model dropper_model; /* droppers.stiffness_N_m / axial_rigidity_N */
+  double dropper_stiffness_N_m;
+  double dropper_axial_rigidity_N;
+  int owns; /* the arrays are this span's own */
+} catana_case_span;
+
+typedef enum {
+  CATANA_CASE_SPANS_NONE = 0, /* no "spans" key: a one-span file */
+  CATANA_CASE_SPANS_COUNT,    /* "spans": {"count": N} */
+  CATANA_CASE_SPANS_LIST      /* "spans": [{...}, ...] */
+} catana_case_spans_form;
 
 typedef struct {
   char *name;   /* "name", or the file's base name */
@@ -59,6 +83,17 @@ typedef struct {
   catana_steady_arm steady_arm;
   catana_method method;
   size_t modes; /* solver.modes, used by the modal method */
+  /* ---- the section model (issue 3); defaults for a one-span file ---- */
+  catana_case_spans_form spans_form;
+  size_t span_count;        /* >= 1 */
+  catana_case_span *spans;  /* span_count; in LIST form the top-level
+                               span_length_m is 0 and there are no
+                               top-level droppers (dropper_count 0) */
+  int method_fem;           /* solver.method "fem" (method is then EXACT) */
+  double element_length_m;  /* solver.element_length_m; 0: exact element */
+  int messenger_continuous; /* messenger.continuous */
+  int messenger_spring;     /* messenger_support.stiffness_N_m given */
+  double messenger_stiffness_N_m;
 } catana_case;
 
 /* Parse and validate a NUL-terminated JSON text; `source` names it in
@@ -77,6 +112,22 @@ void catana_case_free(catana_case *c); /* accepts NULL */
 
 /* The design input of the case; it borrows the case's arrays. */
 void catana_case_design_input(const catana_case *c, catana_design_input *in);
+
+/* The section (section.h) of the case: every span, every support (the
+ * top-level encumbrance, registration height 0, the one steady arm and
+ * messenger support everywhere).  It borrows the case's arrays and owns
+ * the spans and supports arrays: release with catana_case_section_free.
+ * CATANA_EINVAL with a message naming the file and key for what the section
+ * model cannot take (a "pinned" steady arm), CATANA_ENOMEM. */
+typedef struct {
+  catana_section section;
+  catana_section_span *spans;
+  catana_section_support *supports;
+} catana_case_section;
+
+int catana_case_section_input(const catana_case *c, catana_case_section *out,
+                              catana_error *err);
+void catana_case_section_free(catana_case_section *s);
 
 /* Text name of a steady-arm model and of a method ("rigid", "exact"...). */
 const char *catana_case_steady_arm_name(catana_steady_arm_model model);

@@ -167,6 +167,18 @@ int catana_cli_load_cases(const char *path, int both_defaults,
       catana_cli_error("%s", err.message);
       return catana_cli_exit_status(st);
     }
+    const catana_case *c = out->cases[0];
+    if (c->spans_form != CATANA_CASE_SPANS_NONE || c->method_fem) {
+      catana_cli_error(
+          "%s: %s: this command takes one span with the exact or modal "
+          "method; a section (\"spans\", or solver.method \"fem\") goes to "
+          "'catana design', 'catana elasticity' or 'catana tension'",
+          c->source, c->spans_form != CATANA_CASE_SPANS_NONE ? "spans"
+                                                             : "solver.method");
+      catana_case_free(out->cases[0]);
+      out->cases[0] = NULL;
+      return CATANA_EXIT_USAGE;
+    }
     out->count = 1;
     return 0;
   }

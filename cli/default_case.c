@@ -42,6 +42,30 @@ static const char seed_flexible[] =
     "  \"solver\": {\"method\": \"exact\", \"modes\": 100}\n"
     "}\n";
 
+static const char seed_10_spans[] =
+    "// The seed benchmark span (seed Tables 2 and 3) repeated over a\n"
+    "// tensioning section of 10 spans, flexible steady arms of 2000 N/m with\n"
+    "// no static force: the default of 'catana design', 'catana elasticity'\n"
+    "// and 'catana tension' (issue 3).\n"
+    "{\n"
+    "  \"name\": \"seed benchmark, 10 spans, flexible steady arm\",\n" SEED_COMMON
+    "  \"spans\": {\"count\": 10},\n"
+    "  \"steady_arm\": {\"model\": \"flexible\", \"stiffness_N_m\": 2000, "
+    "\"static_force_N\": 0},\n"
+    "  \"solver\": {\"method\": \"fem\"}\n"
+    "}\n";
+
+const char *catana_default_section_text(void) { return seed_10_spans; }
+
+const char *catana_default_section_source(void) {
+  return "default case (10 spans)";
+}
+
+int catana_default_section_read(catana_case **out, catana_error *err) {
+  return catana_case_parse_text(seed_10_spans, catana_default_section_source(),
+                                out, err);
+}
+
 const double catana_seed_catana_force_N[CATANA_SEED_DROPPER_COUNT] = {
     192.06, 51.30, 53.88, 49.19, 53.93, 49.19, 53.88, 51.30, 192.06};
 

@@ -21,6 +21,20 @@ const char *catana_default_case_source(catana_default_which which);
 int catana_default_case_read(catana_default_which which, catana_case **out,
                              catana_error *err);
 
+/* The default of the section commands (design, elasticity, tension): the
+ * seed span repeated over a 10-span section with a flexible steady arm
+ * (2000 N/m, no static force); examples/seed_10_spans.json holds the same
+ * text. */
+const char *catana_default_section_text(void);
+const char *catana_default_section_source(void);
+int catana_default_section_read(catana_case **out, catana_error *err);
+
+/* Seed Fig. 11 (method.md section 4): the mid-span sag changes by 15 mm,
+ * 27 %, over a 500 N band of tension. */
+#define CATANA_SEED_TENSION_SAG_CHANGE_MM 15.0
+#define CATANA_SEED_TENSION_SAG_CHANGE_PERCENT 27.0
+#define CATANA_SEED_TENSION_BAND_N 500.0
+
 /* Seed Table 4, for reference columns (method.md section 3). */
 #define CATANA_SEED_DROPPER_COUNT 9
 /* The seed's CatAna forces, N (first five printed, mirrored): the flexible

@@ -24,10 +24,15 @@ static const char help[] =
     "  droppers      dropper forces, lengths and support forces\n"
     "  modes         natural frequencies of the contact wire and messenger\n"
     "  convergence   modal method with 7 ... 400 modes against the exact one\n"
+    "  design        a tensioning section of several spans (coupled model):\n"
+    "                dropper forces, installed and unstretched lengths\n"
+    "  elasticity    static elasticity along a span of a section\n"
+    "  tension       mid-span sag at T - dT and T + dT, coupled and dead-load\n"
     "  help [COMMAND]\n"
     "\n"
     "Without CASE.json a command runs the seed benchmark (the paper's 55 m\n"
-    "span) with a rigid and with a flexible steady arm.  'catana COMMAND\n"
+    "span) with a rigid and with a flexible steady arm (design, elasticity\n"
+    "and tension: over 10 spans, flexible steady arms).  'catana COMMAND\n"
     "--help' lists a command's options; docs/cli.md describes the case file.\n"
     "\n"
     "exit status: 0 success, 1 numerical failure, 2 bad input (case file,\n"
@@ -43,6 +48,9 @@ static const command commands[] = {
     {"droppers", catana_cli_droppers, &catana_cli_droppers_text},
     {"modes", catana_cli_modes, &catana_cli_modes_text},
     {"convergence", catana_cli_convergence, &catana_cli_convergence_text},
+    {"design", catana_cli_design, &catana_cli_design_text},
+    {"elasticity", catana_cli_elasticity, &catana_cli_elasticity_text},
+    {"tension", catana_cli_tension, &catana_cli_tension_text},
 };
 #define COMMAND_COUNT (sizeof commands / sizeof commands[0])
 

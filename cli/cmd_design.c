@@ -1,0 +1,305 @@
+/* catana design: form-finding of a tensioning section (issue 3): the
+ * dropper forces, installed and unstretched lengths of every span, the
+ * support forces and the contact wire's wave speed. */
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "commands.h"
+#include "section_run.h"
+
+const catana_cli_command_text catana_cli_design_text = {
+    "design",
+    "usage: catana design [CASE.json] [--json] [--csv DIR]",
+    "usage: catana design [CASE.json] [--json] [--csv DIR]\n"
+    "\n"
+    "Form-finding of a tensioning section (the coupled multi-span model):\n"
+    "per span and dropper the force that puts the contact wire on its\n"
+    "pre-sag, the installed length (clamp to clamp, under load) and the\n"
+    "unstretched cut length; the steady-arm and messenger-support forces;\n"
+    "the contact wire's wave speed c = sqrt(T / rhoA) and the rule\n"
+    "'operating speed at most 0.7 c'.  A one-span case file is a one-span\n"
+    "section.  Without CASE.json: the seed span over 10 spans, flexible\n"
+    "steady arms (examples/seed_10_spans.json).\n"
+    "\n"
+    "options:\n"
+    "  --json            print JSON\n"
+    "  --csv DIR         also write DIR/design.csv (one row per dropper)\n"
+    "  -h, --help        this help\n"
+    "\n"
+    "A dropper that would have to push is flagged 'compressed' with a\n"
+    "warning (exit status 0).\n"
+    "\n"
+    "exit status: 0 success (warnings go to stderr), 1 numerical failure,\n"
+    "2 bad case file or option.\n"};
+
+static double shown(double v) { return fabs(v) < 0.005 ? 0.0 : v; }
+
+static int collect_warnings(const catana_cli_section *u, cJSON **out) {
+  const catana_section_design_summary *s = &u->sum;
+  int ok = 1;
+  *out = cJSON_CreateArray();
+  if (!*out)
+    return 0;
+  size_t j = 0;
+  for (size_t i = 0; i < s->dropper_count && ok; ++i, ++j) {
+    const catana_section_dropper *d = &s->droppers[i];
+    if (i > 0 && d->span != s->droppers[i - 1].span)
+      j = 0;
+    char w[256];
+    if (d->compressed) {
+      snprintf(w, sizeof w,
+               "span %zu, dropper %zu at %.3f m is compressed: force %.2f N "
+               "< 0, and a dropper cannot push (revise the target sag)",
+               d->span + 1, j + 1, d->position_m, d->force_N);
+      catana_cli_json_add(*out, NULL, cJSON_CreateString(w), &ok);
+    }
+    if (!(d->length_m > 0.0)) {
+      snprintf(w, sizeof w,
+               "span %zu, dropper %zu at %.3f m has a length of %.4f m, not "
+               "positive: the contact wire would be at or above the messenger",
+               d->span + 1, j + 1, d->position_m, d->length_m);
+      catana_cli_json_add(*out, NULL, cJSON_CreateString(w), &ok);
+    }
+  }
+  return ok;
+}
+
+static const char *dropper_model_text(const catana_section_span *sp,
+                                      char *buf, size_t size) {
+  switch (sp->dropper_model) {
+  case CATANA_DROPPER_STIFFNESS:
+    snprintf(buf, size, "elastic droppers, %g N/m", sp->dropper_stiffness_N_m);
+    break;
+  case CATANA_DROPPER_AXIAL_RIGIDITY:
+    snprintf(buf, size, "elastic droppers, EA %g N",
+             sp->dropper_axial_rigidity_N);
+    break;
+  default:
+    snprintf(buf, size, "inextensible droppers");
+  }
+  return buf;
+}
+
+static void print_text(catana_cli_text *t, const catana_cli_section *u) {
+  const catana_section_design_summary *s = &u->sum;
+  const catana_case *c = u->c;
+  const catana_section *sec = &u->in.section;
+  const catana_steady_arm *a = &c->steady_arm;
+  catana_cli_text_printf(t, "%s\n", c->name);
+  catana_cli_text_printf(t, "%zu span%s, steady arm %s", s->span_count,
+                         s->span_count == 1 ? "" : "s",
+                         catana_case_steady_arm_name(a->model));
+  if (a->model == CATANA_STEADY_ARM_FLEXIBLE)
+    catana_cli_text_printf(t, " (stiffness %g N/m, static force %g N)",
+                           a->stiffness_N_m, a->static_force_N);
+  catana_cli_text_printf(t, ", messenger support %s",
+                         c->messenger_spring ? "spring" : "rigid");
+  if (c->messenger_spring)
+    catana_cli_text_printf(t, " (%g N/m)", c->messenger_stiffness_N_m);
+  if (sec->element == CATANA_ELEMENT_CUBIC)
+    catana_cli_text_printf(t, "; Hermite cubic elements <= %g m\n",
+                           sec->element_length_m);
+  else
+    catana_cli_text_printf(t, "; exact tensioned-beam elements\n");
+  size_t i = 0;
+  for (size_t k = 0; k < s->span_count; ++k) {
+    char model[80];
+    catana_cli_text_printf(
+        t, "\nspan %zu: %.3f m, %s\n", k + 1, sec->spans[k].length_m,
+        dropper_model_text(&sec->spans[k], model, sizeof model));
+    catana_cli_text_printf(t, " dropper   position  target sag      force  "
+                              "installed  unstretched\n");
+    catana_cli_text_printf(t, "                (m)        (mm)        (N)    "
+                              "    (m)          (m)\n");
+    size_t j = 0;
+    for (; i < s->dropper_count && s->droppers[i].span == k; ++i, ++j) {
+      const catana_section_dropper *d = &s->droppers[i];
+      double sag_mm = c->spans[k].target_sag_mm[j];
+      catana_cli_text_printf(t, "%8zu %10.3f %11.1f %10.2f %10.4f %12.4f%s\n",
+                             j + 1, d->position_m, sag_mm, shown(d->force_N),
+                             d->length_m, d->unstretched_length_m,
+                             d->compressed ? "  compressed" : "");
+    }
+  }
+  catana_cli_text_printf(t, "\n support      x (m)  steady arm (N)  messenger "
+                            "support (N)\n");
+  for (size_t k = 0; k <= s->span_count; ++k)
+    catana_cli_text_printf(t, "%8zu %10.3f %15.2f %22.2f\n", k + 1,
+                           catana_section_support_x(sec, k),
+                           shown(s->steady_arm_force_N[k]),
+                           shown(s->messenger_support_force_N[k]));
+  catana_cli_text_printf(t, "\ntotal weight         %10.2f N\n",
+                         s->total_weight_N);
+  catana_cli_text_printf(t, "total support force  %10.2f N\n",
+                         s->total_support_force_N);
+  double c07 = 0.7 * s->contact_wave_speed_m_s;
+  catana_cli_text_printf(t, "wave speed           contact wire %.2f m/s "
+                            "(c = sqrt(T / rhoA)), messenger %.2f m/s\n",
+                         s->contact_wave_speed_m_s,
+                         s->messenger_wave_speed_m_s);
+  catana_cli_text_printf(t, "speed guidance       operating speed at most "
+                            "0.7 c = %.1f m/s = %.0f km/h\n",
+                         c07, c07 * 3.6);
+}
+
+static cJSON *design_json(const catana_cli_section *u, const cJSON *warnings,
+                          int *ok) {
+  const catana_section_design_summary *s = &u->sum;
+  const catana_section *sec = &u->in.section;
+  cJSON *o = cJSON_CreateObject();
+  if (!o) {
+    *ok = 0;
+    return NULL;
+  }
+  catana_cli_json_string(o, "case", u->c->name, ok);
+  catana_cli_json_string(o, "steady_arm",
+                         catana_case_steady_arm_name(u->c->steady_arm.model),
+                         ok);
+  catana_cli_json_string(o, "element",
+                         sec->element == CATANA_ELEMENT_CUBIC ? "cubic"
+                                                              : "exact",
+                         ok);
+  cJSON *spans = catana_cli_json_add(o, "spans", cJSON_CreateArray(), ok);
+  size_t i = 0;
+  for (size_t k = 0; spans && k < s->span_count; ++k) {
+    cJSON *sp = catana_cli_json_add(spans, NULL, cJSON_CreateObject(), ok);
+    if (!sp)
+      break;
+    catana_cli_json_number(sp, "index", (double)(k + 1), ok);
+    catana_cli_json_number(sp, "length_m", sec->spans[k].length_m, ok);
+    catana_cli_json_number(sp, "x_m", catana_section_support_x(sec, k), ok);
+    cJSON *ds = catana_cli_json_add(sp, "droppers", cJSON_CreateArray(), ok);
+    size_t j = 0;
+    for (; ds && i < s->dropper_count && s->droppers[i].span == k; ++i, ++j) {
+      const catana_section_dropper *d = &s->droppers[i];
+      cJSON *dj = catana_cli_json_add(ds, NULL, cJSON_CreateObject(), ok);
+      if (!dj)
+        break;
+      catana_cli_json_number(dj, "position_m", d->position_m, ok);
+      catana_cli_json_number(dj, "presag_mm", u->c->spans[k].target_sag_mm[j],
+                             ok);
+      catana_cli_json_number(dj, "force_N", d->force_N, ok);
+      catana_cli_json_number(dj, "length_m", d->length_m, ok);
+      catana_cli_json_number(dj, "unstretched_length_m",
+                             d->unstretched_length_m, ok);
+      catana_cli_json_number(dj, "stiffness_N_m", d->stiffness_N_m, ok);
+      catana_cli_json_bool(dj, "compressed", d->compressed, ok);
+    }
+  }
+  cJSON *sup = catana_cli_json_add(o, "supports", cJSON_CreateArray(), ok);
+  for (size_t k = 0; sup && k <= s->span_count; ++k) {
+    cJSON *sj = catana_cli_json_add(sup, NULL, cJSON_CreateObject(), ok);
+    if (!sj)
+      break;
+    catana_cli_json_number(sj, "index", (double)(k + 1), ok);
+    catana_cli_json_number(sj, "x_m", catana_section_support_x(sec, k), ok);
+    catana_cli_json_number(sj, "steady_arm_force_N", s->steady_arm_force_N[k],
+                           ok);
+    catana_cli_json_number(sj, "messenger_support_force_N",
+                           s->messenger_support_force_N[k], ok);
+    catana_cli_json_number(sj, "contact_height_m",
+                           s->contact_support_height_m[k], ok);
+    catana_cli_json_number(sj, "messenger_height_m",
+                           s->messenger_support_height_m[k], ok);
+  }
+  catana_cli_json_number(o, "total_weight_N", s->total_weight_N, ok);
+  catana_cli_json_number(o, "total_support_force_N", s->total_support_force_N,
+                         ok);
+  catana_cli_json_number(o, "wave_speed_m_s", s->contact_wave_speed_m_s, ok);
+  catana_cli_json_number(o, "messenger_wave_speed_m_s",
+                         s->messenger_wave_speed_m_s, ok);
+  catana_cli_json_number(o, "max_operating_speed_m_s",
+                         0.7 * s->contact_wave_speed_m_s, ok);
+  catana_cli_json_add(o, "warnings", cJSON_Duplicate(warnings, 1), ok);
+  return o;
+}
+
+static int write_csv(const char *dir, const catana_cli_section *u) {
+  char message[CATANA_ERROR_MESSAGE_SIZE];
+  catana_cli_pending_file file;
+  memset(&file, 0, sizeof file);
+  if (catana_cli_make_directory(dir) != 0) {
+    catana_cli_error("design: --csv %s: cannot create the directory: %s", dir,
+                     strerror(errno));
+    return CATANA_EXIT_USAGE;
+  }
+  const catana_section_design_summary *s = &u->sum;
+  catana_cli_text t = {0};
+  catana_cli_text_append(&t, "span,position_m,presag_mm,force_N,length_m,"
+                             "unstretched_length_m,compressed\n");
+  size_t j = 0;
+  for (size_t i = 0; i < s->dropper_count; ++i, ++j) {
+    const catana_section_dropper *d = &s->droppers[i];
+    if (i > 0 && d->span != s->droppers[i - 1].span)
+      j = 0;
+    char a[32], b[32], c[32], e[32], f[32];
+    catana_cli_text_printf(
+        &t, "%zu,%s,%s,%s,%s,%s,%d\n", d->span + 1,
+        catana_cli_format_number(a, d->position_m),
+        catana_cli_format_number(b, u->c->spans[d->span].target_sag_mm[j]),
+        catana_cli_format_number(c, d->force_N),
+        catana_cli_format_number(e, d->length_m),
+        catana_cli_format_number(f, d->unstretched_length_m), d->compressed);
+  }
+  char path[4096];
+  snprintf(path, sizeof path, "%s/design.csv", dir);
+  int failed = t.failed;
+  int rc = failed ? -1 : catana_cli_prepare_file(path, &t, &file, message);
+  catana_cli_text_free(&t);
+  if (rc != 0) {
+    catana_cli_error("design: --csv: %s", failed ? "out of memory" : message);
+    return CATANA_EXIT_USAGE;
+  }
+  if (catana_cli_commit_files(&file, 1, message) != 0) {
+    catana_cli_error("design: --csv: %s", message);
+    return CATANA_EXIT_USAGE;
+  }
+  return CATANA_EXIT_OK;
+}
+
+int catana_cli_design(int argc, char **argv) {
+  const catana_cli_command_text *text = &catana_cli_design_text;
+  catana_cli_option opts[] = {{"--json", NULL, 0, NULL},
+                              {"--csv", "DIR", 0, NULL}};
+  const char *path = NULL;
+  int st = catana_cli_parse_options(text, argc, argv, opts, 2, &path);
+  if (st >= 0)
+    return st;
+  catana_cli_section u;
+  st = catana_cli_section_load("design", path, &u);
+  cJSON *warnings = NULL;
+  catana_cli_text out = {0};
+  if (!st && !collect_warnings(&u, &warnings)) {
+    catana_cli_error("design: out of memory");
+    st = CATANA_EXIT_FAILURE;
+  }
+  if (!st) {
+    int ok = 1;
+    if (opts[0].given) {
+      cJSON *doc = design_json(&u, warnings, &ok);
+      if (doc)
+        catana_cli_json_print(doc, &out, &ok);
+      cJSON_Delete(doc);
+    } else {
+      print_text(&out, &u);
+    }
+    if (!ok || out.failed) {
+      catana_cli_error("design: out of memory while formatting the output");
+      st = CATANA_EXIT_FAILURE;
+    }
+  }
+  if (!st && opts[1].given)
+    st = write_csv(opts[1].value, &u);
+  if (!st) {
+    const cJSON *w;
+    cJSON_ArrayForEach(w, warnings)
+      fprintf(stderr, "catana: warning: %s: %s\n", u.c->name, w->valuestring);
+    st = catana_cli_text_write(&out, stdout);
+  }
+  cJSON_Delete(warnings);
+  catana_cli_text_free(&out);
+  catana_cli_section_free(&u);
+  return st;
+}

@@ -1,0 +1,221 @@
+/* catana tension: mid-span sag of every span of a tensioning section at
+ * T - dT and T + dT (dropper lengths fixed), beside the seed's dead-load
+ * model at the same tensions (issue 3; method.md section 4). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "commands.h"
+#include "default_case.h"
+#include "section_run.h"
+#include "solve.h"
+
+const catana_cli_command_text catana_cli_tension_text = {
+    "tension",
+    "usage: catana tension [CASE.json] [--delta-N dT] "
+    "[--wire contact|messenger|both] [--json]",
+    "usage: catana tension [CASE.json] [--delta-N dT] "
+    "[--wire contact|messenger|both] [--json]\n"
+    "\n"
+    "Tension sensitivity of the designed section: the mid-span sag of every\n"
+    "span (depth of the contact wire below the registration height at l/2)\n"
+    "at the design tension, at T - dT ('minus') and at T + dT ('plus') of\n"
+    "one or both wires, the dropper lengths fixed (coupled model), beside\n"
+    "the seed's dead-load model (each wire alone, the design dropper forces\n"
+    "as fixed loads).  Without CASE.json: the seed span over 10 spans,\n"
+    "flexible steady arms, beside the seed's claim (Fig. 11).\n"
+    "\n"
+    "options:\n"
+    "  --delta-N dT      tension change in N, > 0 and below the tension of\n"
+    "                    every changed wire (default 500)\n"
+    "  --wire W          contact, messenger or both (default both)\n"
+    "  --json            print JSON\n"
+    "  -h, --help        this help\n"
+    "\n"
+    "exit status: 0 success, 1 numerical failure, 2 bad case file or option.\n"};
+
+static const char *const wire_names[] = {"contact", "messenger", "both"};
+
+static int result_finite(const catana_tension_result *r) {
+  for (size_t k = 0; k < r->span_count; ++k) {
+    const double v[] = {r->nominal_sag_m[k], r->minus_sag_m[k],
+                        r->plus_sag_m[k], r->deadload_minus_sag_m[k],
+                        r->deadload_plus_sag_m[k]};
+    if (!catana_cli_all_finite(v, 5))
+      return 0;
+  }
+  return 1;
+}
+
+/* Change of the sag over the band, mm, and in % of the nominal sag. */
+static double band_mm(double minus, double plus) {
+  return (minus - plus) * 1e3;
+}
+
+static void print_text(catana_cli_text *t, const catana_cli_section *u,
+                       const catana_tension_result *r, const char *wire) {
+  catana_cli_text_printf(t, "%s\n", u->c->name);
+  catana_cli_text_printf(t, "tension change %g N on %s wire%s: minus = T - "
+                            "dT, plus = T + dT; mid-span sag in mm, positive "
+                            "down\n\n",
+                         r->delta_N, wire,
+                         strcmp(wire, "both") == 0 ? "s" : "");
+  catana_cli_text_printf(t, "                 coupled model (droppers fixed)"
+                            "              dead-load model (seed)\n");
+  catana_cli_text_printf(t, "   span   nominal     minus      plus    change"
+                            "      minus      plus    change\n");
+  for (size_t k = 0; k < r->span_count; ++k)
+    catana_cli_text_printf(
+        t, "%7zu %9.2f %9.2f %9.2f %9.2f  %9.2f %9.2f %9.2f\n", k + 1,
+        r->nominal_sag_m[k] * 1e3, r->minus_sag_m[k] * 1e3,
+        r->plus_sag_m[k] * 1e3, band_mm(r->minus_sag_m[k], r->plus_sag_m[k]),
+        r->deadload_minus_sag_m[k] * 1e3, r->deadload_plus_sag_m[k] * 1e3,
+        band_mm(r->deadload_minus_sag_m[k], r->deadload_plus_sag_m[k]));
+  size_t m = (r->span_count - 1) / 2; /* the middle span, ceil(n/2) - 1 */
+  double nominal = r->nominal_sag_m[m] * 1e3;
+  double coupled = band_mm(r->minus_sag_m[m], r->plus_sag_m[m]);
+  double dead = band_mm(r->deadload_minus_sag_m[m], r->deadload_plus_sag_m[m]);
+  catana_cli_text_printf(t, "\nspan %zu, sag change from T - dT to T + dT:\n",
+                         m + 1);
+  if (fabs(nominal) > 1e-9) {
+    catana_cli_text_printf(t, "  coupled model    %8.2f mm (%.1f %% of the "
+                              "nominal %.2f mm)\n",
+                           coupled, 100.0 * coupled / nominal, nominal);
+    catana_cli_text_printf(t, "  dead-load model  %8.2f mm (%.1f %%)\n", dead,
+                           100.0 * dead / nominal);
+  } else {
+    catana_cli_text_printf(t, "  coupled model    %8.2f mm\n", coupled);
+    catana_cli_text_printf(t, "  dead-load model  %8.2f mm\n", dead);
+  }
+  if (u->is_default)
+    catana_cli_text_printf(
+        t, "  seed claim       %8.2f mm (%.0f %%) for a %.0f N band (seed "
+           "Fig. 11)\n",
+        CATANA_SEED_TENSION_SAG_CHANGE_MM,
+        CATANA_SEED_TENSION_SAG_CHANGE_PERCENT, CATANA_SEED_TENSION_BAND_N);
+  catana_cli_text_printf(t, "active-set solves %zu\n", r->iterations);
+}
+
+static cJSON *result_json(const catana_cli_section *u,
+                          const catana_tension_result *r, const char *wire,
+                          int *ok) {
+  cJSON *o = cJSON_CreateObject();
+  if (!o) {
+    *ok = 0;
+    return NULL;
+  }
+  catana_cli_json_string(o, "case", u->c->name, ok);
+  catana_cli_json_number(o, "delta_N", r->delta_N, ok);
+  catana_cli_json_string(o, "wire", wire, ok);
+  cJSON *spans = catana_cli_json_add(o, "spans", cJSON_CreateArray(), ok);
+  for (size_t k = 0; spans && k < r->span_count; ++k) {
+    cJSON *s = catana_cli_json_add(spans, NULL, cJSON_CreateObject(), ok);
+    if (!s)
+      break;
+    catana_cli_json_number(s, "index", (double)(k + 1), ok);
+    cJSON *a = catana_cli_json_add(s, "midspan_sag_mm", cJSON_CreateObject(),
+                                   ok);
+    if (a) {
+      catana_cli_json_number(a, "nominal", r->nominal_sag_m[k] * 1e3, ok);
+      catana_cli_json_number(a, "minus", r->minus_sag_m[k] * 1e3, ok);
+      catana_cli_json_number(a, "plus", r->plus_sag_m[k] * 1e3, ok);
+    }
+    cJSON *b = catana_cli_json_add(s, "deadload_midspan_sag_mm",
+                                   cJSON_CreateObject(), ok);
+    if (b) {
+      catana_cli_json_number(b, "minus", r->deadload_minus_sag_m[k] * 1e3, ok);
+      catana_cli_json_number(b, "plus", r->deadload_plus_sag_m[k] * 1e3, ok);
+    }
+  }
+  catana_cli_json_number(o, "iterations", (double)r->iterations, ok);
+  if (u->is_default) {
+    cJSON *c = catana_cli_json_add(o, "seed_claim", cJSON_CreateObject(), ok);
+    if (c) {
+      catana_cli_json_number(c, "sag_change_mm",
+                             CATANA_SEED_TENSION_SAG_CHANGE_MM, ok);
+      catana_cli_json_number(c, "percent",
+                             CATANA_SEED_TENSION_SAG_CHANGE_PERCENT, ok);
+      catana_cli_json_number(c, "band_N", CATANA_SEED_TENSION_BAND_N, ok);
+      catana_cli_json_string(c, "source", "seed Fig. 11", ok);
+    }
+  }
+  return o;
+}
+
+int catana_cli_tension(int argc, char **argv) {
+  const catana_cli_command_text *text = &catana_cli_tension_text;
+  catana_cli_option opts[] = {{"--delta-N", "dT", 0, NULL},
+                              {"--wire", "contact|messenger|both", 0, NULL},
+                              {"--json", NULL, 0, NULL}};
+  const char *path = NULL;
+  int st = catana_cli_parse_options(text, argc, argv, opts, 3, &path);
+  if (st >= 0)
+    return st;
+  double delta = 500.0;
+  int wire = 2;
+  if (opts[0].given &&
+      catana_cli_parse_real(text, "--delta-N", opts[0].value, 0.0, 1, 1e9,
+                            "tension change in N", &delta))
+    return CATANA_EXIT_USAGE;
+  if (opts[1].given) {
+    wire = catana_cli_parse_choice(text, "--wire", opts[1].value, wire_names,
+                                   3, &st);
+    if (wire < 0)
+      return st;
+  }
+  catana_cli_section u;
+  st = catana_cli_section_load("tension", path, &u);
+  if (!st) {
+    const struct {
+      int on;
+      const char *name;
+      double T;
+    } w[2] = {{wire != 1, "contact-wire", u.c->contact_wire.tension_N},
+              {wire != 0, "messenger", u.c->messenger_wire.tension_N}};
+    for (int i = 0; i < 2 && !st; ++i)
+      if (w[i].on && !(delta < w[i].T))
+        st = catana_cli_usage_error(
+            text, "option '--delta-N': %g N is not below the %s tension "
+                  "%g N of %s; T - dT must stay positive",
+            delta, w[i].name, w[i].T, u.c->source);
+  }
+  catana_tension_result *r = NULL;
+  catana_cli_text out = {0};
+  if (!st) {
+    static const catana_tension_wires ids[] = {CATANA_TENSION_CONTACT,
+                                               CATANA_TENSION_MESSENGER,
+                                               CATANA_TENSION_BOTH};
+    catana_error err = {{0}};
+    int ls = catana_section_tension_sensitivity(u.d, delta, ids[wire], &r,
+                                                &err);
+    if (ls)
+      st = catana_cli_library_error("tension", u.c, ls, &err);
+    else if (!r || r->span_count != u.sum.span_count || !result_finite(r)) {
+      catana_cli_error("tension: %s: %s: the sags hold a non-finite value "
+                       "(numerical failure)",
+                       u.c->source, u.c->name);
+      st = CATANA_EXIT_FAILURE;
+    }
+  }
+  if (!st) {
+    int ok = 1;
+    if (opts[2].given) {
+      cJSON *doc = result_json(&u, r, wire_names[wire], &ok);
+      if (doc)
+        catana_cli_json_print(doc, &out, &ok);
+      cJSON_Delete(doc);
+    } else {
+      print_text(&out, &u, r, wire_names[wire]);
+    }
+    if (!ok || out.failed) {
+      catana_cli_error("tension: out of memory while formatting the output");
+      st = CATANA_EXIT_FAILURE;
+    }
+  }
+  if (!st)
+    st = catana_cli_text_write(&out, stdout);
+  catana_tension_result_free(r);
+  catana_cli_text_free(&out);
+  catana_cli_section_free(&u);
+  return st;
+}

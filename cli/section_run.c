@@ -1,0 +1,89 @@
+/* catana CLI: the section commands' shared steps (see section_run.h). */
+#include "section_run.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "default_case.h"
+#include "solve.h"
+
+static const char *summary_nonfinite(const catana_section_design_summary *s,
+                                     char *buf, size_t size) {
+  for (size_t i = 0; i < s->dropper_count; ++i) {
+    const catana_section_dropper *d = &s->droppers[i];
+    if (!isfinite(d->force_N) || !isfinite(d->length_m) ||
+        !isfinite(d->unstretched_length_m) || !isfinite(d->position_m)) {
+      snprintf(buf, size, "dropper %zu of span %zu", i + 1, d->span + 1);
+      return buf;
+    }
+  }
+  for (size_t i = 0; i <= s->span_count; ++i)
+    if (!isfinite(s->steady_arm_force_N[i]) ||
+        !isfinite(s->messenger_support_force_N[i]) ||
+        !isfinite(s->contact_support_height_m[i]) ||
+        !isfinite(s->messenger_support_height_m[i])) {
+      snprintf(buf, size, "the forces at support %zu", i + 1);
+      return buf;
+    }
+  if (!isfinite(s->contact_wave_speed_m_s) ||
+      !isfinite(s->messenger_wave_speed_m_s)) {
+    snprintf(buf, size, "the wave speeds");
+    return buf;
+  }
+  return NULL;
+}
+
+int catana_cli_section_load(const char *command, const char *path,
+                            catana_cli_section *out) {
+  catana_error err = {{0}};
+  memset(out, 0, sizeof *out);
+  int st = path ? catana_case_read_file(path, &out->c, &err)
+                : catana_default_section_read(&out->c, &err);
+  out->is_default = path == NULL;
+  if (!st)
+    st = catana_case_section_input(out->c, &out->in, &err);
+  if (st) {
+    catana_cli_error("%s", err.message);
+    return catana_cli_exit_status(st);
+  }
+  st = catana_section_design_solve(&out->in.section, &out->d, &err);
+  if (st)
+    return catana_cli_library_error(command, out->c, st, &err);
+  catana_section_design_get(out->d, &out->sum);
+  char what[96];
+  if (out->sum.span_count != out->c->span_count ||
+      summary_nonfinite(&out->sum, what, sizeof what)) {
+    catana_cli_error("%s: %s: %s: the section design returned a non-finite "
+                     "value for %s (numerical failure)",
+                     command, out->c->source, out->c->name,
+                     out->sum.span_count != out->c->span_count ? "the spans"
+                                                               : what);
+    return CATANA_EXIT_FAILURE;
+  }
+  return 0;
+}
+
+void catana_cli_section_free(catana_cli_section *s) {
+  catana_section_design_free(s->d);
+  catana_case_section_free(&s->in);
+  catana_case_free(s->c);
+  memset(s, 0, sizeof *s);
+}
+
+int catana_cli_parse_real(const catana_cli_command_text *text,
+                          const char *name, const char *value, double min,
+                          int min_open, double max, const char *what,
+                          double *out) {
+  char *end = NULL;
+  double v = strtod(value, &end);
+  int ok = end != value && *end == '\0' && isfinite(v) &&
+           (min_open ? v > min : v >= min) && v <= max;
+  if (!ok)
+    return catana_cli_usage_error(
+        text, "option '%s': '%s' is not allowed; expected a number (%s) %s %g "
+              "and <= %g",
+        name, value, what, min_open ? ">" : ">=", min, max);
+  *out = v;
+  return 0;
+}

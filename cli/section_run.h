@@ -1,0 +1,33 @@
+/* catana CLI: what the section commands (design, elasticity, tension)
+ * share -- loading the case (file or the embedded 10-span default), the
+ * section design with the error and finiteness checks, and real-valued
+ * options. */
+#ifndef CATANA_CLI_SECTION_RUN_H
+#define CATANA_CLI_SECTION_RUN_H
+
+#include <catana/section.h>
+
+#include "cli_util.h"
+
+typedef struct {
+  catana_case *c;
+  catana_case_section in;
+  catana_section_design *d;
+  catana_section_design_summary sum;
+  int is_default; /* the embedded 10-span seed section */
+} catana_cli_section;
+
+/* Load `path` (NULL: the default), build the section and design it.  0, or
+ * the exit status after a message ("catana: COMMAND: FILE: NAME: ..."). */
+int catana_cli_section_load(const char *command, const char *path,
+                            catana_cli_section *out);
+void catana_cli_section_free(catana_cli_section *s);
+
+/* A finite real option value in (min, max] (min_open) or [min, max]; 0, or
+ * the exit status 2 after a usage error. */
+int catana_cli_parse_real(const catana_cli_command_text *text,
+                          const char *name, const char *value, double min,
+                          int min_open, double max, const char *what,
+                          double *out);
+
+#endif

@@ -1,0 +1,172 @@
+/* The case-file reader's section keys (issue 3): spans (count and list),
+ * dropper stiffness, messenger support and continuity, the fem solver, and
+ * the mapping onto catana_section. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "case_file.h"
+#include "default_case.h"
+
+#define WIRES                                                                  \
+  "\"encumbrance_m\": 1.2,"                                                    \
+  "\"contact_wire\": {\"mass_kg_m\": 1.35, \"tension_N\": 22000, "             \
+  "\"bending_stiffness_Nm2\": 195},"                                           \
+  "\"messenger_wire\": {\"mass_kg_m\": 1.08, \"tension_N\": 16000, "           \
+  "\"bending_stiffness_Nm2\": 131.7},"                                         \
+  "\"steady_arm\": {\"model\": \"rigid\"},"
+
+#define MASSES                                                                 \
+  "\"mass_kg_m\": 0.117, \"clamp_mass_contact_kg\": 0.195, "                   \
+  "\"clamp_mass_messenger_kg\": 0.165"
+
+static const char list_text[] =
+    "{" WIRES
+    "\"droppers\": {" MASSES ", \"stiffness_N_m\": 1e5},"
+    "\"spans\": [{\"length_m\": 50, \"droppers\": {\"positions_m\": [5, 25, "
+    "45], \"presag_mm\": [0, 30, 0]}},"
+    " {\"length_m\": 40, \"droppers\": {\"positions_m\": [5, 35], "
+    "\"presag_mm\": [0, 0], \"axial_rigidity_N\": 2e6}}],"
+    "\"messenger_support\": {\"stiffness_N_m\": 1e6},"
+    "\"messenger\": {\"continuous\": true},"
+    "\"solver\": {\"method\": \"fem\", \"element_length_m\": 0.05}}";
+
+static void expect_error(const char *text, const char *fragment) {
+  catana_case *c = NULL;
+  catana_error err = {{0}};
+  int st = catana_case_parse_text(text, "t.json", &c, &err);
+  assert_int_equal(st, CATANA_EINVAL);
+  assert_null(c);
+  if (!strstr(err.message, fragment))
+    fail_msg("message '%s' lacks '%s'", err.message, fragment);
+}
+
+static void list_of_spans(void **state) {
+  (void)state;
+  catana_case *c = NULL;
+  catana_error err = {{0}};
+  assert_int_equal(catana_case_parse_text(list_text, "t.json", &c, &err),
+                   CATANA_OK);
+  assert_int_equal(c->spans_form, CATANA_CASE_SPANS_LIST);
+  assert_int_equal(c->span_count, 2);
+  assert_int_equal(c->spans[0].dropper_count, 3);
+  assert_int_equal(c->spans[1].dropper_count, 2);
+  assert_true(c->spans[0].length_m == 50.0);
+  assert_true(c->spans[0].target_height_m[1] == -0.03);
+  assert_int_equal(c->spans[0].dropper_model, CATANA_DROPPER_STIFFNESS);
+  assert_true(c->spans[0].dropper_stiffness_N_m == 1e5);
+  assert_int_equal(c->spans[1].dropper_model, CATANA_DROPPER_AXIAL_RIGIDITY);
+  assert_true(c->spans[1].dropper_axial_rigidity_N == 2e6);
+  assert_true(c->messenger_spring && c->messenger_stiffness_N_m == 1e6);
+  assert_true(c->messenger_continuous);
+  assert_true(c->method_fem && c->element_length_m == 0.05);
+
+  catana_case_section s;
+  assert_int_equal(catana_case_section_input(c, &s, &err), CATANA_OK);
+  assert_int_equal(s.section.span_count, 2);
+  assert_int_equal(s.section.element, CATANA_ELEMENT_CUBIC);
+  assert_true(s.section.element_length_m == 0.05);
+  assert_int_equal(s.supports[2].messenger_support,
+                   CATANA_MESSENGER_SUPPORT_SPRING);
+  assert_true(s.supports[1].encumbrance_m == 1.2);
+  assert_true(s.supports[1].contact_height_m == 0.0);
+  assert_true(s.section.messenger_continuous);
+  assert_int_equal(catana_section_check(&s.section, &err), CATANA_OK);
+  catana_case_section_free(&s);
+  catana_case_free(c);
+}
+
+static void default_section_is_ten_seed_spans(void **state) {
+  (void)state;
+  catana_case *c = NULL;
+  catana_error err = {{0}};
+  assert_int_equal(catana_default_section_read(&c, &err), CATANA_OK);
+  assert_int_equal(c->spans_form, CATANA_CASE_SPANS_COUNT);
+  assert_int_equal(c->span_count, 10);
+  for (size_t k = 0; k < 10; ++k) {
+    assert_true(c->spans[k].length_m == 55.0);
+    assert_int_equal(c->spans[k].dropper_count, 9);
+    assert_ptr_equal(c->spans[k].dropper_position_m, c->dropper_position_m);
+    assert_int_equal(c->spans[k].dropper_model, CATANA_DROPPER_INEXTENSIBLE);
+  }
+  assert_int_equal(c->steady_arm.model, CATANA_STEADY_ARM_FLEXIBLE);
+  assert_true(c->steady_arm.stiffness_N_m == 2000.0);
+  assert_true(c->method_fem && c->element_length_m == 0.0);
+  assert_false(c->messenger_spring);
+  catana_case_section s;
+  assert_int_equal(catana_case_section_input(c, &s, &err), CATANA_OK);
+  assert_int_equal(s.section.element, CATANA_ELEMENT_EXACT);
+  assert_int_equal(s.supports[10].steady_arm.model, CATANA_STEADY_ARM_FLEXIBLE);
+  catana_case_section_free(&s);
+  catana_case_free(c);
+}
+
+static void single_span_file_is_a_one_span_section(void **state) {
+  (void)state;
+  catana_case *c = NULL;
+  catana_error err = {{0}};
+  assert_int_equal(catana_default_case_read(CATANA_DEFAULT_RIGID, &c, &err),
+                   CATANA_OK);
+  assert_int_equal(c->spans_form, CATANA_CASE_SPANS_NONE);
+  assert_int_equal(c->span_count, 1);
+  assert_true(c->spans[0].length_m == c->span_length_m);
+  assert_ptr_equal(c->spans[0].target_height_m, c->target_height_m);
+  assert_false(c->method_fem);
+  catana_case_free(c);
+}
+
+static void bad_section_keys(void **state) {
+  (void)state;
+  expect_error("{" WIRES "\"span_length_m\": 55, \"droppers\": {" MASSES
+               ", \"positions_m\": [10], \"presag_mm\": [0], "
+               "\"stiffness_N_m\": 0}}",
+               "t.json: droppers.stiffness_N_m: 0.0 is not allowed");
+  expect_error("{" WIRES "\"span_length_m\": 55, \"spans\": {\"count\": 2.5},"
+               "\"droppers\": {" MASSES ", \"positions_m\": [10], "
+               "\"presag_mm\": [0]}}",
+               "spans.count: 2.5 is not allowed");
+  expect_error("{" WIRES "\"spans\": [], \"droppers\": {" MASSES "}}",
+               "spans: [] is empty");
+  expect_error("{" WIRES "\"spans\": 3, \"droppers\": {" MASSES "}}",
+               "spans: 3.0 is a number; expected an array of spans");
+  expect_error("{" WIRES "\"spans\": [{\"length_m\": 50}], \"droppers\": {"
+               MASSES "}}",
+               "spans[0].droppers: missing");
+  expect_error("{" WIRES "\"spans\": [{\"lenght_m\": 50}], \"droppers\": {"
+               MASSES "}}",
+               "spans[0].lenght_m: unknown key; did you mean 'length_m'?");
+  expect_error("{" WIRES "\"spans\": [{\"length_m\": 50, \"droppers\": "
+               "{\"positions_m\": [5, 60], \"presag_mm\": [0, 0]}}], "
+               "\"droppers\": {" MASSES "}}",
+               "spans[0].droppers.positions_m[1]: 60.0 is outside the span "
+               "(0, 50)");
+  expect_error("{" WIRES "\"spans\": [{\"length_m\": 50, \"droppers\": "
+               "{\"positions_m\": [5], \"presag_mm\": [0]}}], "
+               "\"droppers\": {" MASSES ", \"positions_m\": [5]}}",
+               "droppers.positions_m: given with a \"spans\" list");
+  expect_error("{" WIRES "\"span_length_m\": 55, \"droppers\": {" MASSES
+               ", \"positions_m\": [10], \"presag_mm\": [0]},"
+               "\"messenger_support\": {\"stifness_N_m\": 1}}",
+               "messenger_support.stifness_N_m: unknown key; did you mean "
+               "'stiffness_N_m'?");
+  expect_error("{" WIRES "\"span_length_m\": 55, \"droppers\": {" MASSES
+               ", \"positions_m\": [10], \"presag_mm\": [0]},"
+               "\"solver\": {\"method\": \"fem\", \"element_length_m\": -1}}",
+               "solver.element_length_m: -1.0 is not allowed");
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(list_of_spans),
+      cmocka_unit_test(default_section_is_ten_seed_spans),
+      cmocka_unit_test(single_span_file_is_a_one_span_section),
+      cmocka_unit_test(bad_section_keys),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
