@@ -87,6 +87,14 @@ static void print_text(catana_cli_text *t, const catana_cli_section *u,
     catana_cli_text_printf(t, "  coupled model    %8.2f mm\n", coupled);
     catana_cli_text_printf(t, "  dead-load model  %8.2f mm\n", dead);
   }
+  /* The seed's Fig. 11 compares T with T - 500 N: a band of dT, not 2 dT. */
+  double coupled_low = (r->minus_sag_m[m] - r->nominal_sag_m[m]) * 1e3;
+  double dead_low = (r->deadload_minus_sag_m[m] - r->nominal_sag_m[m]) * 1e3;
+  catana_cli_text_printf(t, "span %zu, sag change from T to T - dT (the seed's "
+                            "scenario, a band of dT):\n",
+                         m + 1);
+  catana_cli_text_printf(t, "  coupled model    %8.2f mm\n", coupled_low);
+  catana_cli_text_printf(t, "  dead-load model  %8.2f mm\n", dead_low);
   if (u->is_default)
     catana_cli_text_printf(
         t, "  seed claim       %8.2f mm (%.0f %%) for a %.0f N band (seed "

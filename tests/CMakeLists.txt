@@ -21,6 +21,11 @@ endforeach()
 
 # Command-line tests: shell scripts tests/cli_*.sh, run against the built program.
 file(GLOB CATANA_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli_*.sh)
+if(CATANA_SANITIZE)
+  # the install test builds a plain program against the installed library,
+  # which a sanitizer build cannot link: it runs in the normal build only
+  list(FILTER CATANA_CLI_TESTS EXCLUDE REGEX ".*/cli_install\\.sh$")
+endif()
 foreach(script ${CATANA_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME ${name} COMMAND bash ${script} $<TARGET_FILE:catana> ${PROJECT_SOURCE_DIR})

@@ -98,9 +98,10 @@ int sec_mesh_build(const catana_section *s, const double *extra,
     sec_mesh_free(m);
     return catana_fail(err, CATANA_ENOMEM, "out of memory for the mesh");
   }
-  if (extra_count)
+  if (extra_count) { /* qsort and memcpy must not see NULL, even for 0 */
     memcpy(ex, extra, extra_count * sizeof *ex);
-  qsort(ex, extra_count, sizeof *ex, cmp_double);
+    qsort(ex, extra_count, sizeof *ex, cmp_double);
+  }
   m->support_x[0] = 0.0;
   for (size_t i = 0; i < n; i++)
     m->support_x[i + 1] = m->support_x[i] + s->spans[i].length_m;
