@@ -3,34 +3,7 @@
 # message fragment listed in tests/data/bad_cases.txt, then bad commands and
 # options.  On every error stdout must stay empty (no partial output).
 # usage: bash cli_errors.sh PATH-TO-CATANA SOURCE-DIR
-set -u
-catana=$1
-src=$2
-data=$src/tests/data
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-
-fail() {
-  echo "FAIL: $*" >&2
-  failures=$((failures + 1))
-}
-
-# expect STATUS FRAGMENT ARGS...: run catana ARGS, check the exit status, that
-# stderr holds FRAGMENT and that stdout is empty.
-expect() {
-  local want=$1 fragment=$2
-  shift 2
-  "$catana" "$@" >"$tmp/out" 2>"$tmp/err"
-  local got=$?
-  if [ "$got" -ne "$want" ]; then
-    fail "catana $*: exit status $got, want $want; stderr: $(cat "$tmp/err")"
-  elif ! grep -qF -- "$fragment" "$tmp/err"; then
-    fail "catana $*: stderr lacks '$fragment': $(cat "$tmp/err")"
-  elif [ -s "$tmp/out" ]; then
-    fail "catana $*: wrote to stdout on error: $(head -c 200 "$tmp/out")"
-  fi
-}
+. "$(dirname "$0")/common.sh"
 
 # Every bad file is listed, and every listed file exists.
 listed=0
@@ -103,8 +76,4 @@ expect 1 "singular or ill-conditioned" convergence "$data/bad_close_droppers.jso
 "$catana" modes --count 2 "$data/bad_close_droppers.json" >/dev/null 2>&1 ||
   fail "catana modes failed on a case whose only fault is the dropper spacing"
 
-if [ "$failures" -ne 0 ]; then
-  echo "$failures check(s) failed" >&2
-  exit 1
-fi
-echo "cli_errors: all checks passed"
+finish cli_errors

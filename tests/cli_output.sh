@@ -3,19 +3,7 @@
 # groups of first-dropper forces (numerical correctness proper is tested by
 # the library's own tests).  POSIX tools only.
 # usage: bash cli_output.sh PATH-TO-CATANA SOURCE-DIR
-set -u
-catana=$1
-src=$2
-examples=$src/examples
-data=$src/tests/data
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-
-fail() {
-  echo "FAIL: $*" >&2
-  failures=$((failures + 1))
-}
+. "$(dirname "$0")/common.sh"
 
 # run NAME ARGS...: catana ARGS with stdout in $tmp/NAME.out and stderr in
 # $tmp/NAME.err; it must exit 0.
@@ -211,8 +199,4 @@ for c in droppers modes convergence; do
   cmp -s "$tmp/h$c.out" "$tmp/hh$c.out" || fail "help $c differs from $c --help"
 done
 
-if [ "$failures" -ne 0 ]; then
-  echo "$failures check(s) failed" >&2
-  exit 1
-fi
-echo "cli_output: all checks passed"
+finish cli_output

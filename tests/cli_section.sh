@@ -4,30 +4,7 @@
 # nan/inf, agreement with 'catana droppers' on a one-span section, and a
 # rigid steady arm's zero elasticity at the support.
 # usage: bash cli_section.sh PATH-TO-CATANA SOURCE-DIR
-set -u
-catana=$1
-src=$2
-data=$src/tests/data
-ex=$src/examples
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
-
-# expect STATUS FRAGMENT ARGS...: exit status, stderr fragment, empty stdout.
-expect() {
-  local want=$1 fragment=$2
-  shift 2
-  "$catana" "$@" >"$tmp/out" 2>"$tmp/err"
-  local got=$?
-  if [ "$got" -ne "$want" ]; then
-    fail "catana $*: exit status $got, want $want; stderr: $(cat "$tmp/err")"
-  elif ! grep -qF -- "$fragment" "$tmp/err"; then
-    fail "catana $*: stderr lacks '$fragment': $(cat "$tmp/err")"
-  elif [ -s "$tmp/out" ]; then
-    fail "catana $*: wrote to stdout on error"
-  fi
-}
+. "$(dirname "$0")/common.sh"
 # ok NAME ARGS...: exit 0, output in $tmp/NAME.out, no nan/inf anywhere.
 ok() {
   local name=$1
@@ -52,7 +29,7 @@ ok dj design --json
 for k in '"spans"' '"index"' '"droppers"' '"position_m"' '"force_N"' \
   '"length_m"' '"unstretched_length_m"' '"compressed"' '"wave_speed_m_s"' \
   '"warnings"' '"supports"'; do has dj "$k"; done
-ok dx design --json "$ex/seed_10_spans.json"
+ok dx design --json "$examples/seed_10_spans.json"
 cmp -s "$tmp/dj.out" "$tmp/dx.out" || fail "examples/seed_10_spans.json differs from the embedded default"
 ok e elasticity
 has e "span 5 of 10"
@@ -104,8 +81,8 @@ grep -q 'is compressed' "$tmp/w.err" || fail "compressed dropper: no warning on 
 grep -q '"span 1, dropper 5' "$tmp/w.out" || fail "compressed dropper: no JSON warning"
 
 # ---- one-span section = the span solver ----------------------------------
-ok s1 design --json "$ex/seed_rigid.json"
-ok s2 droppers --json "$ex/seed_rigid.json"
+ok s1 design --json "$examples/seed_rigid.json"
+ok s2 droppers --json "$examples/seed_rigid.json"
 num() { grep -m1 "\"$1\"" "$2" | sed 's/.*:[[:space:]]*//; s/,$//'; }
 f1=$(num force_N "$tmp/s1.out")
 f2=$(num force_N "$tmp/s2.out")
@@ -113,7 +90,7 @@ awk -v a="$f1" -v b="$f2" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(a != "" 
   fail "first dropper: design $f1 N, droppers $f2 N (want within 0.01 N)"
 
 # ---- rigid steady arm: no elasticity at the support ----------------------
-ok r elasticity --json "$ex/seed_rigid.json"
+ok r elasticity --json "$examples/seed_rigid.json"
 e0=$(num elasticity_mm_per_N "$tmp/r.out")
 x0=$(num x_m "$tmp/r.out")
 awk -v e="$e0" -v x="$x0" 'BEGIN { if (e < 0) e = -e; exit !(x == 0 && e < 1e-9) }' ||
@@ -153,11 +130,7 @@ sec_bad_pinned.json|steady_arm.model: "pinned" is a single-span check case
 sec_bad_span_droppers_key.json|spans[0].droppers.mass_kg_m: unknown key (allowed here:
 LIST
 # the single-span commands refuse a section
-expect 2 "spans: this command takes one span" droppers "$ex/seed_10_spans.json"
+expect 2 "spans: this command takes one span" droppers "$examples/seed_10_spans.json"
 expect 2 "spans: this command takes one span" modes "$data/sec_good_unequal.json"
 
-if [ "$failures" -ne 0 ]; then
-  echo "$failures failure(s)" >&2
-  exit 1
-fi
-echo "cli_section: all passed"
+finish cli_section

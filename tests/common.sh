@@ -1,0 +1,43 @@
+# Shared by the command-line tests (tests/cli_*.sh); source it after setting
+# nothing: it reads the two arguments every such test takes,
+#   bash cli_X.sh PATH-TO-CATANA SOURCE-DIR
+# and defines catana, src, data, examples, tmp (removed on exit), fail,
+# expect and finish.
+set -u
+catana=$1
+src=$2
+data=$src/tests/data
+examples=$src/examples
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+
+fail() {
+  echo "FAIL: $*" >&2
+  failures=$((failures + 1))
+}
+
+# expect STATUS FRAGMENT ARGS...: run catana ARGS, check the exit status, that
+# stderr holds FRAGMENT and that stdout is empty (no partial output).
+expect() {
+  local want=$1 fragment=$2
+  shift 2
+  "$catana" "$@" >"$tmp/out" 2>"$tmp/err"
+  local got=$?
+  if [ "$got" -ne "$want" ]; then
+    fail "catana $*: exit status $got, want $want; stderr: $(cat "$tmp/err")"
+  elif ! grep -qF -- "$fragment" "$tmp/err"; then
+    fail "catana $*: stderr lacks '$fragment': $(cat "$tmp/err")"
+  elif [ -s "$tmp/out" ]; then
+    fail "catana $*: wrote to stdout on error: $(head -c 200 "$tmp/out")"
+  fi
+}
+
+# finish NAME: the test's verdict and exit status.
+finish() {
+  if [ "$failures" -ne 0 ]; then
+    echo "$1: $failures check(s) failed" >&2
+    exit 1
+  fi
+  echo "$1: all checks passed"
+}
