@@ -121,27 +121,8 @@ static int section_arg_init(section_arg *a, size_t n, int elasticity) {
   a->supports = calloc(n + 1, sizeof *a->supports);
   if (!a->spans || !a->supports)
     return 1;
-  for (size_t i = 0; i < n; i++) {
-    catana_section_span sp = {55.0, 9, seed_positions_m, seed_targets_m,
-                              CATANA_DROPPER_INEXTENSIBLE, 0.0, 0.0};
-    a->spans[i] = sp;
-  }
-  for (size_t i = 0; i <= n; i++) {
-    catana_section_support su = {1.2, 0.0, {CATANA_STEADY_ARM_FLEXIBLE, 2000.0, 0.0},
-                                 CATANA_MESSENGER_SUPPORT_RIGID, 0.0};
-    a->supports[i] = su;
-  }
-  catana_section s = {.gravity_m_s2 = 9.81,
-                      .contact_wire = {1.35, 22000.0, 195.0},
-                      .messenger_wire = {1.08, 16000.0, 131.7},
-                      .dropper_mass_kg_m = 0.117,
-                      .clamp_mass_contact_kg = 0.195,
-                      .clamp_mass_messenger_kg = 0.165,
-                      .span_count = n,
-                      .spans = a->spans,
-                      .supports = a->supports,
-                      .element = CATANA_ELEMENT_EXACT};
-  a->section = s;
+  catana_steady_arm sa = {CATANA_STEADY_ARM_FLEXIBLE, 2000.0, 0.0};
+  a->section = seed_section(a->spans, a->supports, n, sa);
   a->with_elasticity = elasticity;
 
   return 0;

@@ -25,32 +25,14 @@ typedef struct {
   catana_section_support supports[MAX_SPANS + 1];
 } section_case;
 
-/* n copies of the seed span (method.md section 3). */
-static void seed_section(section_case *c, size_t n, catana_steady_arm_model arm) {
+/* n copies of the seed span (method.md section 3); a steady-arm mass, which
+ * must have no static effect. */
+static void seed_section_case(section_case *c, size_t n,
+                              catana_steady_arm_model arm) {
   memset(c, 0, sizeof *c);
-  for (size_t i = 0; i < n; i++) {
-    catana_section_span sp = {55.0, 9, seed_positions_m, seed_targets_m,
-                              CATANA_DROPPER_INEXTENSIBLE, 0.0, 0.0};
-    c->spans[i] = sp;
-  }
-  for (size_t i = 0; i <= n; i++) {
-    catana_section_support su = {1.2, 0.0, {arm, 0.0, 0.0},
-                                 CATANA_MESSENGER_SUPPORT_RIGID, 0.0};
-    c->supports[i] = su;
-  }
-  catana_section s = {
-      .gravity_m_s2 = 9.81,
-      .contact_wire = {1.35, 22000.0, 195.0},
-      .messenger_wire = {1.08, 16000.0, 131.7},
-      .dropper_mass_kg_m = 0.117,
-      .clamp_mass_contact_kg = 0.195,
-      .clamp_mass_messenger_kg = 0.165,
-      .steady_arm_mass_kg = 2.0,
-      .span_count = n,
-      .spans = c->spans,
-      .supports = c->supports,
-  };
-  c->sec = s;
+  catana_steady_arm sa = {arm, 0.0, 0.0};
+  c->sec = seed_section(c->spans, c->supports, n, sa);
+  c->sec.steady_arm_mass_kg = 2.0;
 }
 
 static catana_section_design *design_ok(const catana_section *s) {
@@ -114,7 +96,7 @@ static void one_span_section_should_match_the_exact_span_design(void **state) {
                                            CATANA_STEADY_ARM_FLEXIBLE};
   for (int a = 0; a < 2; a++) {
     section_case c;
-    seed_section(&c, 1, arms[a]);
+    seed_section_case(&c, 1, arms[a]);
     catana_section_design *d = design_ok(&c.sec);
     double df, dl;
     compare_span(d, 0, arms[a], &df, &dl);
@@ -134,7 +116,7 @@ static void central_span_of_ten_should_match_the_single_span(void **state) {
   for (int a = 0; a < 2; a++)
     for (int cont = 0; cont < 2; cont++) {
       section_case c;
-      seed_section(&c, 10, arms[a]);
+      seed_section_case(&c, 10, arms[a]);
       c.sec.messenger_continuous = cont;
       catana_section_design *d = design_ok(&c.sec);
       double df, dl, dfe, dle;
@@ -160,7 +142,7 @@ static void central_span_of_ten_should_match_the_single_span(void **state) {
 static void cubic_elements_should_converge_to_the_exact_design(void **state) {
   (void)state;
   section_case c;
-  seed_section(&c, 1, CATANA_STEADY_ARM_RIGID);
+  seed_section_case(&c, 1, CATANA_STEADY_ARM_RIGID);
   catana_section_design *d = design_ok(&c.sec);
   catana_section_design_summary ex;
   catana_section_design_get(d, &ex);
@@ -191,7 +173,7 @@ static void cubic_elements_should_converge_to_the_exact_design(void **state) {
 static void design_should_balance_all_weights(void **state) {
   (void)state;
   section_case c;
-  seed_section(&c, 10, CATANA_STEADY_ARM_FLEXIBLE);
+  seed_section_case(&c, 10, CATANA_STEADY_ARM_FLEXIBLE);
   c.supports[3].steady_arm.static_force_N = 12.5;
   c.supports[6].steady_arm.model = CATANA_STEADY_ARM_RIGID;
   catana_section_design *d = design_ok(&c.sec);
@@ -217,7 +199,7 @@ static void design_should_balance_all_weights(void **state) {
 static void analysing_the_design_state_should_reproduce_it(void **state) {
   (void)state;
   section_case c;
-  seed_section(&c, 10, CATANA_STEADY_ARM_FLEXIBLE);
+  seed_section_case(&c, 10, CATANA_STEADY_ARM_FLEXIBLE);
   for (size_t i = 0; i <= 10; i++) {
     c.supports[i].steady_arm.stiffness_N_m = 2000.0;
     c.supports[i].messenger_support = CATANA_MESSENGER_SUPPORT_SPRING;
@@ -268,7 +250,7 @@ static void analysing_the_design_state_should_reproduce_it(void **state) {
 static void large_uplift_should_slacken_several_droppers(void **state) {
   (void)state;
   section_case c;
-  seed_section(&c, 10, CATANA_STEADY_ARM_FLEXIBLE);
+  seed_section_case(&c, 10, CATANA_STEADY_ARM_FLEXIBLE);
   catana_section_design *d = design_ok(&c.sec);
   catana_section_design_summary ds;
   catana_section_design_get(d, &ds);
@@ -310,7 +292,7 @@ static const double tgt_c[11] = {0.0,    -0.025, -0.043, -0.057, -0.064, -0.066,
 static void unequal_spans_should_balance_and_reproduce(void **state) {
   (void)state;
   section_case c;
-  seed_section(&c, 3, CATANA_STEADY_ARM_FLEXIBLE);
+  seed_section_case(&c, 3, CATANA_STEADY_ARM_FLEXIBLE);
   c.spans[1].length_m = 48.6;
   c.spans[1].dropper_count = 7;
   c.spans[1].dropper_position_m = pos_b;
@@ -366,7 +348,7 @@ static void spring_steady_arm_should_act_in_parallel(void **state) {
   (void)state;
   /* at the support a spring k in parallel: e_k = e_0 / (1 + k e_0) */
   section_case c;
-  seed_section(&c, 3, CATANA_STEADY_ARM_FLEXIBLE);
+  seed_section_case(&c, 3, CATANA_STEADY_ARM_FLEXIBLE);
   catana_section_design *d0 = design_ok(&c.sec);
   double e0 = linear_elasticity_at(d0, 1, 55.0); /* support 2: step 55 */
   double k = 2375.0;
@@ -404,7 +386,7 @@ static void elastic_dropper_should_match_the_two_wire_closed_form(void **state) 
    * fc (fm + 1/k) / (fc + fm + 1/k). */
   static const double x1[1] = {27.5}, t1[1] = {-0.055};
   section_case c;
-  seed_section(&c, 1, CATANA_STEADY_ARM_RIGID);
+  seed_section_case(&c, 1, CATANA_STEADY_ARM_RIGID);
   c.spans[0].dropper_count = 1;
   c.spans[0].dropper_position_m = x1;
   c.spans[0].target_height_m = t1;
@@ -457,60 +439,60 @@ static void bad_input_should_be_refused(void **state) {
   static const double at_end[9] = {4.5, 10.25, 16.0, 21.75, 27.5, 33.25, 39.0, 44.75, 55.0};
   static const double unsorted[9] = {4.5, 16.0, 10.25, 21.75, 27.5, 33.25, 39.0, 44.75, 50.5};
   static const double nan_t[9] = {0, -0.024, NAN, -0.052, -0.055, -0.052, -0.041, -0.024, 0};
-  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  seed_section_case(&c, 2, CATANA_STEADY_ARM_RIGID);
   c.spans[1].dropper_position_m = on_support;
   expect_einval(&c.sec, "dropper on the left support");
-  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  seed_section_case(&c, 2, CATANA_STEADY_ARM_RIGID);
   c.spans[0].dropper_position_m = at_end;
   expect_einval(&c.sec, "dropper on the right support");
-  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  seed_section_case(&c, 2, CATANA_STEADY_ARM_RIGID);
   c.spans[0].dropper_position_m = unsorted;
   expect_einval(&c.sec, "unsorted droppers");
-  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  seed_section_case(&c, 2, CATANA_STEADY_ARM_RIGID);
   c.spans[1].length_m = -55.0;
   expect_einval(&c.sec, "negative span (overlapping supports)");
-  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  seed_section_case(&c, 2, CATANA_STEADY_ARM_RIGID);
   c.spans[1].length_m = 0.0;
   expect_einval(&c.sec, "empty span");
-  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  seed_section_case(&c, 2, CATANA_STEADY_ARM_RIGID);
   c.spans[1].length_m = 40.0; /* the droppers run past its end */
   expect_einval(&c.sec, "droppers beyond the span");
-  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  seed_section_case(&c, 2, CATANA_STEADY_ARM_RIGID);
   c.spans[0].target_height_m = nan_t;
   expect_einval(&c.sec, "NaN target");
-  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  seed_section_case(&c, 2, CATANA_STEADY_ARM_RIGID);
   c.sec.contact_wire.tension_N = NAN;
   expect_einval(&c.sec, "NaN tension");
-  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  seed_section_case(&c, 2, CATANA_STEADY_ARM_RIGID);
   c.spans[0].dropper_model = CATANA_DROPPER_STIFFNESS;
   c.spans[0].dropper_stiffness_N_m = -1e5;
   expect_einval(&c.sec, "negative dropper stiffness");
-  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  seed_section_case(&c, 2, CATANA_STEADY_ARM_RIGID);
   c.spans[0].dropper_model = CATANA_DROPPER_AXIAL_RIGIDITY;
   expect_einval(&c.sec, "zero axial rigidity");
-  seed_section(&c, 2, CATANA_STEADY_ARM_FLEXIBLE);
+  seed_section_case(&c, 2, CATANA_STEADY_ARM_FLEXIBLE);
   c.supports[1].steady_arm.stiffness_N_m = -2000.0;
   expect_einval(&c.sec, "negative steady-arm stiffness");
-  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  seed_section_case(&c, 2, CATANA_STEADY_ARM_RIGID);
   c.supports[1].messenger_support = CATANA_MESSENGER_SUPPORT_SPRING;
   c.supports[1].messenger_stiffness_N_m = -1.0;
   expect_einval(&c.sec, "negative messenger-support stiffness");
-  seed_section(&c, 2, CATANA_STEADY_ARM_PINNED);
+  seed_section_case(&c, 2, CATANA_STEADY_ARM_PINNED);
   expect_einval(&c.sec, "pinned steady arm");
-  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  seed_section_case(&c, 2, CATANA_STEADY_ARM_RIGID);
   c.supports[2].encumbrance_m = -1.2;
   expect_einval(&c.sec, "negative encumbrance");
-  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  seed_section_case(&c, 2, CATANA_STEADY_ARM_RIGID);
   c.sec.span_count = 0;
   expect_einval(&c.sec, "no spans");
-  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  seed_section_case(&c, 2, CATANA_STEADY_ARM_RIGID);
   c.sec.dropper_mass_kg_m = -0.1;
   expect_einval(&c.sec, "negative dropper mass");
   expect_einval(NULL, "NULL section");
   assert_int_equal(catana_section_design_solve(&c.sec, NULL, NULL), CATANA_EINVAL);
 
   /* analysis, elasticity and tension arguments */
-  seed_section(&c, 2, CATANA_STEADY_ARM_RIGID);
+  seed_section_case(&c, 2, CATANA_STEADY_ARM_RIGID);
   catana_section_design *d = design_ok(&c.sec);
   catana_section_state *st = NULL;
   catana_error err;
@@ -545,7 +527,7 @@ static void compressed_target_should_be_flagged_not_refused(void **state) {
   (void)state;
   static const double bump[9] = {0.0, -0.024, -0.041, -0.052, -0.150, -0.052, -0.041, -0.024, 0.0};
   section_case c;
-  seed_section(&c, 3, CATANA_STEADY_ARM_FLEXIBLE);
+  seed_section_case(&c, 3, CATANA_STEADY_ARM_FLEXIBLE);
   c.spans[1].target_height_m = bump; /* a dip at mid-span of span 2 */
   catana_section_design *d = design_ok(&c.sec);
   catana_section_design_summary ds;
@@ -575,7 +557,7 @@ static void compressed_target_should_be_flagged_not_refused(void **state) {
 static void elasticity_should_be_symmetric_and_linear_for_small_forces(void **state) {
   (void)state;
   section_case c;
-  seed_section(&c, 5, CATANA_STEADY_ARM_RIGID);
+  seed_section_case(&c, 5, CATANA_STEADY_ARM_RIGID);
   catana_section_design *d = design_ok(&c.sec);
   catana_elasticity_options o = {2, 0.0, 0.0};
   catana_elasticity_result *r = NULL;
@@ -619,7 +601,7 @@ static double seconds(void) {
 static void ten_span_elasticity_should_be_fast(void **state) {
   (void)state;
   section_case c;
-  seed_section(&c, 10, CATANA_STEADY_ARM_FLEXIBLE);
+  seed_section_case(&c, 10, CATANA_STEADY_ARM_FLEXIBLE);
   for (size_t i = 0; i <= 10; i++)
     c.supports[i].steady_arm.stiffness_N_m = 2000.0;
   double t0 = seconds();
@@ -648,7 +630,7 @@ static void ten_span_elasticity_should_be_fast(void **state) {
 static void large_station_force_should_slacken_and_soften(void **state) {
   (void)state;
   section_case c;
-  seed_section(&c, 10, CATANA_STEADY_ARM_FLEXIBLE);
+  seed_section_case(&c, 10, CATANA_STEADY_ARM_FLEXIBLE);
   for (size_t i = 0; i <= 10; i++)
     c.supports[i].steady_arm.stiffness_N_m = 2000.0;
   catana_section_design *d = design_ok(&c.sec);
@@ -677,7 +659,7 @@ static void large_station_force_should_slacken_and_soften(void **state) {
 static void tension_sensitivity_should_compare_both_models(void **state) {
   (void)state;
   section_case c;
-  seed_section(&c, 10, CATANA_STEADY_ARM_FLEXIBLE);
+  seed_section_case(&c, 10, CATANA_STEADY_ARM_FLEXIBLE);
   for (size_t i = 0; i <= 10; i++)
     c.supports[i].steady_arm.stiffness_N_m = 2000.0;
   catana_section_design *d = design_ok(&c.sec);
