@@ -229,11 +229,8 @@ static int check_input(const catana_design_input *in, catana_error *err) {
   return CATANA_OK;
 }
 
-int catana_design_contact_span(const catana_design_input *in,
-                               catana_span *span, catana_error *err) {
-  int st = check_input(in, err);
-  if (st && st != CATANA_ESINGULAR)
-    return st;
+/* The spans of a checked input (no second check inside the solver). */
+static void contact_span_of(const catana_design_input *in, catana_span *span) {
   catana_beam b = {in->span_length_m, in->contact_wire.bending_stiffness_Nm2,
                    in->contact_wire.tension_N, in->contact_wire.mass_kg_m};
   span->beam = b;
@@ -248,6 +245,23 @@ int catana_design_contact_span(const catana_design_input *in,
     span->left = span->right = catana_end_guided(
         in->steady_arm.stiffness_N_m, in->steady_arm.static_force_N, 0.0);
   }
+}
+
+static void messenger_span_of(const catana_design_input *in, catana_span *span) {
+  catana_beam b = {in->span_length_m, in->messenger_wire.bending_stiffness_Nm2,
+                   in->messenger_wire.tension_N, in->messenger_wire.mass_kg_m};
+  span->beam = b;
+  span->left = span->right = catana_end_pinned(in->encumbrance_m);
+}
+
+/* Public: the same, after checking the input (a modal input with too few
+ * modes still has well-defined spans). */
+int catana_design_contact_span(const catana_design_input *in,
+                               catana_span *span, catana_error *err) {
+  int st = check_input(in, err);
+  if (st && st != CATANA_ESINGULAR)
+    return st;
+  contact_span_of(in, span);
   return CATANA_OK;
 }
 
@@ -256,10 +270,7 @@ int catana_design_messenger_span(const catana_design_input *in,
   int st = check_input(in, err);
   if (st && st != CATANA_ESINGULAR)
     return st;
-  catana_beam b = {in->span_length_m, in->messenger_wire.bending_stiffness_Nm2,
-                   in->messenger_wire.tension_N, in->messenger_wire.mass_kg_m};
-  span->beam = b;
-  span->left = span->right = catana_end_pinned(in->encumbrance_m);
+  messenger_span_of(in, span);
   return CATANA_OK;
 }
 
@@ -400,8 +411,8 @@ static int design_run(const catana_design_input *in, catana_design_result *r,
   double g = in->gravity_m_s2;
   int flexible = in->steady_arm.model == CATANA_STEADY_ARM_FLEXIBLE;
   catana_span cspan, mspan;
-  catana_design_contact_span(in, &cspan, err);
-  catana_design_messenger_span(in, &mspan, err);
+  contact_span_of(in, &cspan);
+  messenger_span_of(in, &mspan);
   catana_span model_span = cspan;
   if (flexible) {
     /* The design does not depend on the steady-arm stiffness.  Exact: the
