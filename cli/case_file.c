@@ -301,7 +301,8 @@ static int number_key(const reader *r, const cJSON *obj, const char *parent,
 static const char *const top_keys[] = {
     "name",         "gravity_m_s2",   "span_length_m", "encumbrance_m",
     "contact_wire", "messenger_wire", "droppers",      "steady_arm",
-    "solver",       "spans",          "messenger_support", "messenger"};
+    "solver",       "spans",          "messenger_support", "messenger",
+    "supports"};
 static const char *const wire_keys[] = {"mass_kg_m", "tension_N",
                                         "bending_stiffness_Nm2", "area_mm2",
                                         "youngs_modulus_Pa"};
@@ -317,7 +318,9 @@ static const char *const span_count_keys[] = {"count"};
 static const char *const messenger_keys[] = {"continuous"};
 static const char *const messenger_support_keys[] = {"stiffness_N_m"};
 static const char *const steady_arm_keys[] = {"model", "stiffness_N_m",
-                                              "static_force_N"};
+                                              "static_force_N", "mass_kg"};
+static const char *const support_keys[] = {
+    "encumbrance_m", "contact_height_m", "steady_arm", "messenger_support"};
 static const char *const solver_keys[] = {"method", "modes",
                                           "element_length_m"};
 static const char *const steady_arm_models[] = {"rigid", "pinned",
@@ -657,31 +660,41 @@ static int choice_key(const reader *r, const cJSON *obj, const char *path,
               list);
 }
 
-static int read_steady_arm(const reader *r, const cJSON *root,
-                           catana_case *c) {
-  int st = CATANA_OK;
-  const cJSON *obj = required_object(r, root, "steady_arm", &st);
-  if (st)
-    return st;
-  st = check_object(r, obj, "steady_arm", steady_arm_keys,
-                    COUNT(steady_arm_keys));
+/* A steady_arm object at `path` into *out. */
+static int read_steady_arm_object(const reader *r, const cJSON *obj,
+                                  const char *path, catana_steady_arm *out,
+                                  double *mass_kg) {
+  int st = check_object(r, obj, path, steady_arm_keys, COUNT(steady_arm_keys));
   size_t model = 0;
   if (!st)
-    st = choice_key(r, obj, "steady_arm", "model", steady_arm_models,
+    st = choice_key(r, obj, path, "model", steady_arm_models,
                     COUNT(steady_arm_models), 1, &model);
+  if (!st && !mass_kg && cJSON_GetObjectItemCaseSensitive(obj, "mass_kg")) {
+    char p[PATH_SIZE];
+    join_key(p, path, "mass_kg");
+    return fail(r, CATANA_EINVAL, p,
+                "given per support; the steady-arm mass is one value for the "
+                "section: steady_arm.mass_kg at the top level");
+  }
+  if (!st && mass_kg)
+    st = number_key(r, obj, path, "mass_kg", 0, 0.0, NON_NEGATIVE,
+                    "point mass of the steady arm in kg, kept for dynamics",
+                    mass_kg, NULL);
   if (st)
     return st;
   static const catana_steady_arm_model models[] = {
       CATANA_STEADY_ARM_RIGID, CATANA_STEADY_ARM_PINNED,
       CATANA_STEADY_ARM_FLEXIBLE};
-  c->steady_arm.model = models[model];
-  c->steady_arm.stiffness_N_m = 0.0;
-  c->steady_arm.static_force_N = 0.0;
-  if (c->steady_arm.model != CATANA_STEADY_ARM_FLEXIBLE) {
-    for (size_t i = 1; i < COUNT(steady_arm_keys); ++i) {
-      if (cJSON_GetObjectItemCaseSensitive(obj, steady_arm_keys[i])) {
+  out->model = models[model];
+  out->stiffness_N_m = 0.0;
+  out->static_force_N = 0.0;
+  if (out->model != CATANA_STEADY_ARM_FLEXIBLE) {
+    static const char *const flexible_only[] = {"stiffness_N_m",
+                                                "static_force_N"};
+    for (size_t i = 0; i < COUNT(flexible_only); ++i) {
+      if (cJSON_GetObjectItemCaseSensitive(obj, flexible_only[i])) {
         char p[PATH_SIZE];
-        join_key(p, "steady_arm", steady_arm_keys[i]);
+        join_key(p, path, flexible_only[i]);
         return fail(r, CATANA_EINVAL, p,
                     "given for model \"%s\"; only the \"flexible\" model "
                     "takes it",
@@ -690,14 +703,23 @@ static int read_steady_arm(const reader *r, const cJSON *root,
     }
     return CATANA_OK;
   }
-  st = number_key(r, obj, "steady_arm", "stiffness_N_m", 0, 0.0, NON_NEGATIVE,
-                  "vertical stiffness in N/m", &c->steady_arm.stiffness_N_m,
-                  NULL);
+  st = number_key(r, obj, path, "stiffness_N_m", 0, 0.0, NON_NEGATIVE,
+                  "vertical stiffness in N/m", &out->stiffness_N_m, NULL);
   if (!st)
-    st = number_key(r, obj, "steady_arm", "static_force_N", 0, 0.0,
-                    ANY_FINITE, "upward force on the wire in N",
-                    &c->steady_arm.static_force_N, NULL);
+    st = number_key(r, obj, path, "static_force_N", 0, 0.0, ANY_FINITE,
+                    "upward force on the wire in N", &out->static_force_N,
+                    NULL);
   return st;
+}
+
+static int read_steady_arm(const reader *r, const cJSON *root,
+                           catana_case *c) {
+  int st = CATANA_OK;
+  const cJSON *obj = required_object(r, root, "steady_arm", &st);
+  if (st)
+    return st;
+  return read_steady_arm_object(r, obj, "steady_arm", &c->steady_arm,
+                                &c->steady_arm_mass_kg);
 }
 
 static int read_solver(const reader *r, const cJSON *root, catana_case *c) {
@@ -731,6 +753,10 @@ static int read_solver(const reader *r, const cJSON *root, catana_case *c) {
   const cJSON *item = cJSON_GetObjectItemCaseSensitive(obj, "modes");
   if (!item)
     return CATANA_OK;
+  if (c->method_fem)
+    return fail(r, CATANA_EINVAL, "solver.modes",
+                "given for method \"fem\"; only the \"modal\" method "
+                "takes it");
   double v;
   char expected[80];
   put(expected, sizeof expected, "an integer in [1, %d]",
@@ -831,6 +857,21 @@ static int read_span_list(const reader *r, const cJSON *root,
   return CATANA_OK;
 }
 
+/* A messenger_support object: {"stiffness_N_m": k} makes it a spring. */
+static int read_messenger_support_object(const reader *r, const cJSON *obj,
+                                         const char *path, int *spring,
+                                         double *stiffness_N_m) {
+  int st = check_object(r, obj, path, messenger_support_keys,
+                        COUNT(messenger_support_keys));
+  if (!st)
+    st = number_key(r, obj, path, "stiffness_N_m", 1, 0, NON_NEGATIVE,
+                    "vertical stiffness of the messenger support in N/m "
+                    "(absent: rigid)",
+                    stiffness_N_m, NULL);
+  *spring = 1;
+  return st;
+}
+
 static int read_messenger(const reader *r, const cJSON *root,
                           catana_case *c) {
   const cJSON *obj = cJSON_GetObjectItemCaseSensitive(root, "messenger");
@@ -850,15 +891,72 @@ static int read_messenger(const reader *r, const cJSON *root,
   obj = cJSON_GetObjectItemCaseSensitive(root, "messenger_support");
   if (!obj)
     return CATANA_OK;
-  st = check_object(r, obj, "messenger_support", messenger_support_keys,
-                    COUNT(messenger_support_keys));
-  if (!st)
-    st = number_key(r, obj, "messenger_support", "stiffness_N_m", 1, 0,
-                    NON_NEGATIVE, "vertical stiffness of the messenger support "
-                    "in N/m (absent: rigid)",
-                    &c->messenger_stiffness_N_m, NULL);
-  c->messenger_spring = 1;
-  return st;
+  return read_messenger_support_object(r, obj, "messenger_support",
+                                       &c->messenger_spring,
+                                       &c->messenger_stiffness_N_m);
+}
+
+/* "supports": [{...}, ...], one per support (span_count + 1), each key
+ * optional: what it leaves out comes from the top level. */
+static int read_supports(const reader *r, const cJSON *root, catana_case *c) {
+  size_t n = c->span_count + 1;
+  c->supports = calloc(n, sizeof *c->supports);
+  if (!c->supports)
+    return fail(r, CATANA_ENOMEM, "supports", "out of memory");
+  for (size_t i = 0; i < n; ++i) {
+    catana_case_support *o = &c->supports[i];
+    o->encumbrance_m = c->encumbrance_m;
+    o->contact_height_m = 0.0;
+    o->steady_arm = c->steady_arm;
+    o->messenger_spring = c->messenger_spring;
+    o->messenger_stiffness_N_m = c->messenger_stiffness_N_m;
+  }
+  const cJSON *arr = cJSON_GetObjectItemCaseSensitive(root, "supports");
+  if (!arr)
+    return CATANA_OK;
+  if (!cJSON_IsArray(arr))
+    return fail_type(r, "supports", arr,
+                     "an array with one object per support (number of spans "
+                     "+ 1)");
+  size_t given = (size_t)cJSON_GetArraySize(arr);
+  if (given != n)
+    return fail(r, CATANA_EINVAL, "supports",
+                "has %zu entr%s; expected %zu, one per support of the %zu "
+                "span%s (number of spans + 1)",
+                given, given == 1 ? "y" : "ies", n, c->span_count,
+                c->span_count == 1 ? "" : "s");
+  c->has_supports = 1;
+  size_t i = 0;
+  for (const cJSON *e = arr->child; e; e = e->next, ++i) {
+    char p[PATH_SIZE], q[PATH_SIZE];
+    join_index(p, "supports", i);
+    catana_case_support *o = &c->supports[i];
+    int st = check_object(r, e, p, support_keys, COUNT(support_keys));
+    if (!st)
+      st = number_key(r, e, p, "encumbrance_m", 0, c->encumbrance_m, POSITIVE,
+                      "messenger height above the registration height in m",
+                      &o->encumbrance_m, NULL);
+    if (!st)
+      st = number_key(r, e, p, "contact_height_m", 0, 0.0, ANY_FINITE,
+                      "registration height of the contact wire in m, y up, "
+                      "in the frame of the section",
+                      &o->contact_height_m, NULL);
+    const cJSON *sa = st ? NULL : cJSON_GetObjectItemCaseSensitive(e, "steady_arm");
+    if (sa) {
+      join_key(q, p, "steady_arm");
+      st = read_steady_arm_object(r, sa, q, &o->steady_arm, NULL);
+    }
+    const cJSON *ms =
+        st ? NULL : cJSON_GetObjectItemCaseSensitive(e, "messenger_support");
+    if (ms) {
+      join_key(q, p, "messenger_support");
+      st = read_messenger_support_object(r, ms, q, &o->messenger_spring,
+                                         &o->messenger_stiffness_N_m);
+    }
+    if (st)
+      return st;
+  }
+  return CATANA_OK;
 }
 
 static int read_case(const reader *r, const cJSON *root, const char *fallback,
@@ -910,6 +1008,8 @@ static int read_case(const reader *r, const cJSON *root, const char *fallback,
     st = read_messenger(r, root, c);
   if (!st)
     st = read_solver(r, root, c);
+  if (!st)
+    st = read_supports(r, root, c);
   return st;
 }
 
@@ -1153,6 +1253,7 @@ void catana_case_free(catana_case *c) {
     if (c->spans[k].owns)
       free_span_arrays(&c->spans[k]);
   free(c->spans);
+  free(c->supports);
   free(c);
 }
 
@@ -1205,32 +1306,52 @@ int catana_case_section_input(const catana_case *c, catana_case_section *out,
     return fail(&r, CATANA_EINVAL, "steady_arm.model",
                 "\"pinned\" is a single-span check case; the section model "
                 "takes \"rigid\" or \"flexible\"");
-  size_t n = c->span_count;
+  size_t n = c->span_count, total = 0;
+  for (size_t k = 0; k < n; ++k)
+    total += c->spans[k].dropper_count;
   out->spans = calloc(n, sizeof *out->spans);
   out->supports = calloc(n + 1, sizeof *out->supports);
-  if (!out->spans || !out->supports) {
+  out->target_height_m = calloc(total ? total : 1, sizeof(double));
+  if (!out->spans || !out->supports || !out->target_height_m) {
     catana_case_section_free(out);
     return fail(&r, CATANA_ENOMEM, NULL, "out of memory");
   }
+  double *target = out->target_height_m;
   for (size_t k = 0; k < n; ++k) {
     const catana_case_span *sp = &c->spans[k];
     catana_section_span *o = &out->spans[k];
+    double h0 = c->supports[k].contact_height_m;
+    double h1 = c->supports[k + 1].contact_height_m;
+    for (size_t i = 0; i < sp->dropper_count; ++i)
+      target[i] = h0 + (h1 - h0) * sp->dropper_position_m[i] / sp->length_m -
+                  sp->target_sag_m[i];
     o->length_m = sp->length_m;
     o->dropper_count = sp->dropper_count;
     o->dropper_position_m = sp->dropper_position_m;
-    o->target_height_m = sp->target_height_m;
+    o->target_height_m = target;
+    target += sp->dropper_count;
     o->dropper_model = sp->dropper_model;
     o->dropper_stiffness_N_m = sp->dropper_stiffness_N_m;
     o->dropper_axial_rigidity_N = sp->dropper_axial_rigidity_N;
   }
   for (size_t i = 0; i <= n; ++i) {
+    const catana_case_support *cs = &c->supports[i];
     catana_section_support *o = &out->supports[i];
-    o->encumbrance_m = c->encumbrance_m;
-    o->contact_height_m = 0.0;
-    o->steady_arm = c->steady_arm;
-    o->messenger_support = c->messenger_spring ? CATANA_MESSENGER_SUPPORT_SPRING
-                                               : CATANA_MESSENGER_SUPPORT_RIGID;
-    o->messenger_stiffness_N_m = c->messenger_stiffness_N_m;
+    if (cs->steady_arm.model == CATANA_STEADY_ARM_PINNED) {
+      char p[PATH_SIZE];
+      put(p, sizeof p, "supports[%zu].steady_arm.model", i);
+      catana_case_section_free(out);
+      return fail(&r, CATANA_EINVAL, p,
+                  "\"pinned\" is a single-span check case; the section "
+                  "model takes \"rigid\" or \"flexible\"");
+    }
+    o->encumbrance_m = cs->encumbrance_m;
+    o->contact_height_m = cs->contact_height_m;
+    o->steady_arm = cs->steady_arm;
+    o->messenger_support = cs->messenger_spring
+                               ? CATANA_MESSENGER_SUPPORT_SPRING
+                               : CATANA_MESSENGER_SUPPORT_RIGID;
+    o->messenger_stiffness_N_m = cs->messenger_stiffness_N_m;
   }
   catana_section *s = &out->section;
   s->gravity_m_s2 = c->gravity_m_s2;
@@ -1239,7 +1360,7 @@ int catana_case_section_input(const catana_case *c, catana_case_section *out,
   s->dropper_mass_kg_m = c->dropper_mass_kg_m;
   s->clamp_mass_contact_kg = c->clamp_mass_contact_kg;
   s->clamp_mass_messenger_kg = c->clamp_mass_messenger_kg;
-  s->steady_arm_mass_kg = 0.0;
+  s->steady_arm_mass_kg = c->steady_arm_mass_kg;
   s->messenger_continuous = c->messenger_continuous;
   s->span_count = n;
   s->spans = out->spans;
@@ -1255,6 +1376,8 @@ void catana_case_section_free(catana_case_section *s) {
     return;
   free(s->spans);
   free(s->supports);
+  free(s->target_height_m);
   s->spans = NULL;
   s->supports = NULL;
+  s->target_height_m = NULL;
 }

@@ -56,6 +56,15 @@ typedef struct {
   int owns; /* the arrays are this span's own */
 } catana_case_span;
 
+/* One support of a section: "supports"[i], or the top-level values. */
+typedef struct {
+  double encumbrance_m;
+  double contact_height_m; /* registration height, y up; default 0 */
+  catana_steady_arm steady_arm;
+  int messenger_spring;    /* messenger_support.stiffness_N_m given */
+  double messenger_stiffness_N_m;
+} catana_case_support;
+
 typedef enum {
   CATANA_CASE_SPANS_NONE = 0, /* no "spans" key: a one-span file */
   CATANA_CASE_SPANS_COUNT,    /* "spans": {"count": N} */
@@ -94,6 +103,9 @@ typedef struct {
   int messenger_continuous; /* messenger.continuous */
   int messenger_spring;     /* messenger_support.stiffness_N_m given */
   double messenger_stiffness_N_m;
+  double steady_arm_mass_kg; /* steady_arm.mass_kg: dynamics only */
+  int has_supports;          /* a "supports" array is given */
+  catana_case_support *supports; /* span_count + 1, always filled */
 } catana_case;
 
 /* Parse and validate a NUL-terminated JSON text; `source` names it in
@@ -113,16 +125,19 @@ void catana_case_free(catana_case *c); /* accepts NULL */
 /* The design input of the case; it borrows the case's arrays. */
 void catana_case_design_input(const catana_case *c, catana_design_input *in);
 
-/* The section (section.h) of the case: every span, every support (the
- * top-level encumbrance, registration height 0, the one steady arm and
- * messenger support everywhere).  It borrows the case's arrays and owns
- * the spans and supports arrays: release with catana_case_section_free.
+/* The section (section.h) of the case: every span, every support (from
+ * "supports", or the top-level encumbrance, registration height 0, the one
+ * steady arm and messenger support everywhere).  The target heights are the
+ * registration line (linear between a span's supports) minus the pre-sag.
+ * It borrows the case's positions and owns the spans, supports and target
+ * arrays: release with catana_case_section_free.
  * CATANA_EINVAL with a message naming the file and key for what the section
  * model cannot take (a "pinned" steady arm), CATANA_ENOMEM. */
 typedef struct {
   catana_section section;
   catana_section_span *spans;
   catana_section_support *supports;
+  double *target_height_m; /* every span's targets, span by span */
 } catana_case_section;
 
 int catana_case_section_input(const catana_case *c, catana_case_section *out,

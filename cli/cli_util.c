@@ -168,13 +168,17 @@ int catana_cli_load_cases(const char *path, int both_defaults,
       return catana_cli_exit_status(st);
     }
     const catana_case *c = out->cases[0];
-    if (c->spans_form != CATANA_CASE_SPANS_NONE || c->method_fem) {
+    if (c->spans_form != CATANA_CASE_SPANS_NONE || c->method_fem ||
+        c->has_supports) {
       catana_cli_error(
           "%s: %s: this command takes one span with the exact or modal "
-          "method; a section (\"spans\", or solver.method \"fem\") goes to "
-          "'catana design', 'catana elasticity' or 'catana tension'",
-          c->source, c->spans_form != CATANA_CASE_SPANS_NONE ? "spans"
-                                                             : "solver.method");
+          "method; a section (\"spans\", \"supports\", or solver.method "
+          "\"fem\") goes to 'catana design', 'catana elasticity', 'catana "
+          "tension' or 'catana analyse'",
+          c->source,
+          c->spans_form != CATANA_CASE_SPANS_NONE ? "spans"
+          : c->has_supports                       ? "supports"
+                                                  : "solver.method");
       catana_case_free(out->cases[0]);
       out->cases[0] = NULL;
       return CATANA_EXIT_USAGE;

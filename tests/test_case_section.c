@@ -6,6 +6,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -161,12 +162,152 @@ static void bad_section_keys(void **state) {
                "solver.element_length_m: -1.0 is not allowed");
 }
 
+/* Two 50 m spans with three supports; SUPPORTS is spliced in. */
+#define TWO_SPANS_OF(DROPPER_MASSES, SUPPORTS)                                 \
+  "{" WIRES "\"span_length_m\": 50, \"spans\": {\"count\": 2},"                \
+  "\"droppers\": {" DROPPER_MASSES ", \"positions_m\": [5, 15, 25, 35, 45], "  \
+  "\"presag_mm\": [0, 20, 30, 20, 0]}" SUPPORTS "}"
+#define TWO_SPANS(SUPPORTS) TWO_SPANS_OF(MASSES, SUPPORTS)
+/* Weightless droppers: the messenger's load does not depend on their
+ * lengths. */
+#define LIGHT_DROPPERS                                                         \
+  "\"mass_kg_m\": 0, \"clamp_mass_contact_kg\": 0.195, "                       \
+  "\"clamp_mass_messenger_kg\": 0.165"
+
+static catana_section_design *design_of(const char *text, catana_case **c,
+                                        catana_case_section *s) {
+  catana_error err = {{0}};
+  assert_int_equal(catana_case_parse_text(text, "t.json", c, &err), CATANA_OK);
+  assert_int_equal(catana_case_section_input(*c, s, &err), CATANA_OK);
+  catana_section_design *d = NULL;
+  if (catana_section_design_solve(&s->section, &d, &err) != CATANA_OK)
+    fail_msg("%s", err.message);
+  return d;
+}
+
+/* Per-support data: raising every registration height by the same amount
+ * translates the catenary (forces unchanged, heights shifted); raising
+ * every encumbrance by the same amount lifts the messenger alone (the
+ * contact wire and its dropper forces do not depend on it, and the
+ * messenger is linear in its support heights), so with weightless droppers
+ * every dropper grows by exactly that amount. */
+static void per_support_heights(void **state) {
+  (void)state;
+  catana_case *c0 = NULL, *c1 = NULL, *c2 = NULL;
+  catana_case_section s0, s1, s2;
+  catana_section_design *d0 =
+      design_of(TWO_SPANS_OF(LIGHT_DROPPERS, ""), &c0, &s0);
+  catana_section_design *d1 = design_of(
+      TWO_SPANS_OF(LIGHT_DROPPERS,
+                   ", \"supports\": [{\"contact_height_m\": 0.3}, "
+                   "{\"contact_height_m\": 0.3}, {\"contact_height_m\": 0.3}]"),
+      &c1, &s1);
+  catana_section_design *d2 = design_of(
+      TWO_SPANS_OF(LIGHT_DROPPERS,
+                   ", \"supports\": [{\"encumbrance_m\": 1.45}, "
+                   "{\"encumbrance_m\": 1.45}, {\"encumbrance_m\": 1.45}]"),
+      &c2, &s2);
+  assert_true(c1->has_supports && !c0->has_supports);
+  assert_true(c2->supports[1].encumbrance_m == 1.45);
+  catana_section_design_summary a, b, e;
+  catana_section_design_get(d0, &a);
+  catana_section_design_get(d1, &b);
+  catana_section_design_get(d2, &e);
+  assert_int_equal(a.dropper_count, 10);
+  for (size_t i = 0; i < a.dropper_count; ++i) {
+    const catana_section_dropper *p = &a.droppers[i], *q = &b.droppers[i],
+                                 *r = &e.droppers[i];
+    assert_true(fabs(q->force_N - p->force_N) < 1e-9 * fabs(p->force_N));
+    assert_true(fabs(q->contact_height_m - p->contact_height_m - 0.3) < 1e-12);
+    assert_true(fabs(q->length_m - p->length_m) < 1e-12);
+    assert_true(fabs(r->force_N - p->force_N) < 1e-9 * fabs(p->force_N));
+    assert_true(fabs(r->length_m - p->length_m - 0.25) < 1e-12);
+  }
+  catana_section_design_free(d0);
+  catana_section_design_free(d1);
+  catana_section_design_free(d2);
+  catana_case_section_free(&s0);
+  catana_case_section_free(&s1);
+  catana_case_section_free(&s2);
+  catana_case_free(c0);
+  catana_case_free(c1);
+  catana_case_free(c2);
+}
+
+/* An inclined span: the pre-sag is measured from the registration line, so
+ * the targets are that line minus the sag; one rigid steady arm among
+ * flexible ones; the weight is carried by the supports. */
+static void per_support_inclined_and_mixed(void **state) {
+  (void)state;
+  catana_case *c = NULL;
+  catana_case_section s;
+  catana_section_design *d = design_of(
+      TWO_SPANS(", \"supports\": [{}, {\"contact_height_m\": 0.5, "
+                "\"steady_arm\": {\"model\": \"flexible\", \"stiffness_N_m\": "
+                "2000}}, {\"messenger_support\": {\"stiffness_N_m\": 1e5}}]"),
+      &c, &s);
+  assert_true(fabs(s.target_height_m[1] - (0.5 * 15.0 / 50.0 - 0.020)) < 1e-15);
+  assert_true(fabs(s.target_height_m[6] - (0.5 - 0.5 * 15.0 / 50.0 - 0.020)) <
+              1e-15);
+  assert_int_equal(s.supports[1].steady_arm.model, CATANA_STEADY_ARM_FLEXIBLE);
+  assert_int_equal(s.supports[0].steady_arm.model, CATANA_STEADY_ARM_RIGID);
+  assert_int_equal(s.supports[2].messenger_support,
+                   CATANA_MESSENGER_SUPPORT_SPRING);
+  catana_section_design_summary a;
+  catana_section_design_get(d, &a);
+  for (size_t i = 0; i < a.dropper_count; ++i)
+    assert_true(fabs(a.droppers[i].contact_height_m - s.target_height_m[i]) <
+                1e-12);
+  assert_true(fabs(a.total_support_force_N - a.total_weight_N) <
+              1e-9 * a.total_weight_N);
+  catana_section_design_free(d);
+  catana_case_section_free(&s);
+  catana_case_free(c);
+}
+
+static void bad_supports(void **state) {
+  (void)state;
+  expect_error(TWO_SPANS(", \"supports\": [{}, {}]"),
+               "t.json: supports: has 2 entries; expected 3, one per support");
+  expect_error(TWO_SPANS(", \"supports\": {}"),
+               "supports: {...} is an object; expected an array");
+  expect_error(TWO_SPANS(", \"supports\": [{}, {\"encumbrance\": 1}, {}]"),
+               "supports[1].encumbrance: unknown key; did you mean "
+               "'encumbrance_m'?");
+  expect_error(TWO_SPANS(", \"supports\": [{}, {\"encumbrance_m\": 0}, {}]"),
+               "supports[1].encumbrance_m: 0.0 is not allowed");
+  expect_error(TWO_SPANS(", \"supports\": [{}, {}, {\"steady_arm\": "
+                         "{\"model\": \"flexible\", \"mass_kg\": 1}}]"),
+               "supports[2].steady_arm.mass_kg: given per support");
+  expect_error(TWO_SPANS(", \"supports\": [{}, {}, {\"steady_arm\": "
+                         "{\"model\": \"rigid\", \"stiffness_N_m\": 1}}]"),
+               "supports[2].steady_arm.stiffness_N_m: given for model "
+               "\"rigid\"");
+  expect_error(TWO_SPANS(", \"solver\": {\"method\": \"fem\", \"modes\": 50}"),
+               "solver.modes: given for method \"fem\"");
+  /* a pinned steady arm at one support: the section model refuses it */
+  catana_case *c = NULL;
+  catana_error err = {{0}};
+  assert_int_equal(
+      catana_case_parse_text(TWO_SPANS(", \"supports\": [{}, {\"steady_arm\": "
+                                       "{\"model\": \"pinned\"}}, {}]"),
+                             "t.json", &c, &err),
+      CATANA_OK);
+  catana_case_section s;
+  assert_int_equal(catana_case_section_input(c, &s, &err), CATANA_EINVAL);
+  assert_non_null(strstr(err.message, "supports[1].steady_arm.model"));
+  catana_case_free(c);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(list_of_spans),
       cmocka_unit_test(default_section_is_ten_seed_spans),
       cmocka_unit_test(single_span_file_is_a_one_span_section),
       cmocka_unit_test(bad_section_keys),
+      cmocka_unit_test(per_support_heights),
+      cmocka_unit_test(per_support_inclined_and_mixed),
+      cmocka_unit_test(bad_supports),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
