@@ -1381,3 +1381,211 @@ void catana_case_section_free(catana_case_section *s) {
   s->supports = NULL;
   s->target_height_m = NULL;
 }
+
+/* ---- load file (catana analyse) ----------------------------------------- */
+
+static const char *const load_keys[] = {
+    "contact_tension_change_N", "messenger_tension_change_N", "forces",
+    "support_height_changes"};
+static const char *const load_force_keys[] = {"span", "position_m", "force_N"};
+static const char *const load_support_keys[] = {"support", "contact_mm",
+                                                "messenger_mm"};
+
+/* An integer key in [1, max], required. */
+static int index_key(const reader *r, const cJSON *obj, const char *parent,
+                     const char *key, size_t max, const char *what,
+                     size_t *out) {
+  char path[PATH_SIZE], expected[120];
+  join_key(path, parent, key);
+  put(expected, sizeof expected, "an integer in [1, %zu] (%s)", max, what);
+  const cJSON *item = cJSON_GetObjectItemCaseSensitive(obj, key);
+  if (!item)
+    return fail(r, CATANA_EINVAL, path, "missing; required: %s", expected);
+  if (!cJSON_IsNumber(item))
+    return fail_type(r, path, item, expected);
+  double v = item->valuedouble;
+  char s[VALUE_SIZE];
+  format_plain(s, v);
+  if (!(v >= 1.0 && v <= (double)max) || v != floor(v))
+    return fail(r, CATANA_EINVAL, path, "%s is not allowed; expected %s", s,
+                expected);
+  *out = (size_t)v;
+  return CATANA_OK;
+}
+
+static int read_tension_change(const reader *r, const cJSON *root,
+                               const char *key, double tension_N,
+                               double *out) {
+  int st = number_key(r, root, "", key, 0, 0.0, ANY_FINITE,
+                      "change of the wire's tension in N", out, NULL);
+  if (!st && !(tension_N + *out > 0.0)) {
+    char s[VALUE_SIZE];
+    format_real(s, *out);
+    return fail(r, CATANA_EINVAL, key,
+                "%s is not allowed; the changed tension must stay > 0 (the "
+                "design tension is %g N)",
+                s, tension_N);
+  }
+  return st;
+}
+
+static int read_load_forces(const reader *r, const cJSON *root,
+                            const catana_case *c, catana_case_load *l) {
+  const cJSON *arr = cJSON_GetObjectItemCaseSensitive(root, "forces");
+  if (!arr)
+    return CATANA_OK;
+  if (!cJSON_IsArray(arr))
+    return fail_type(r, "forces", arr,
+                     "an array of {\"span\", \"position_m\", \"force_N\"}");
+  size_t n = (size_t)cJSON_GetArraySize(arr);
+  if (n > CATANA_CASE_LOAD_MAX_FORCES)
+    return fail(r, CATANA_EINVAL, "forces",
+                "has %zu entries; at most %d point forces are allowed", n,
+                CATANA_CASE_LOAD_MAX_FORCES);
+  l->force_count = n;
+  l->force_span = calloc(n ? n : 1, sizeof *l->force_span);
+  l->force_position_m = calloc(n ? n : 1, sizeof(double));
+  l->force_x_m = calloc(n ? n : 1, sizeof(double));
+  l->force_N = calloc(n ? n : 1, sizeof(double));
+  if (!l->force_span || !l->force_position_m || !l->force_x_m || !l->force_N)
+    return fail(r, CATANA_ENOMEM, "forces", "out of memory");
+  size_t i = 0;
+  for (const cJSON *e = arr->child; e; e = e->next, ++i) {
+    char p[PATH_SIZE], q[PATH_SIZE];
+    join_index(p, "forces", i);
+    size_t span = 0;
+    int st = check_object(r, e, p, load_force_keys, COUNT(load_force_keys));
+    if (!st)
+      st = index_key(r, e, p, "span", c->span_count, "the span, from 1",
+                     &span);
+    if (!st)
+      st = number_key(r, e, p, "position_m", 1, 0.0, NON_NEGATIVE,
+                      "from the span's left support in m",
+                      &l->force_position_m[i], NULL);
+    if (!st)
+      st = number_key(r, e, p, "force_N", 1, 0.0, ANY_FINITE,
+                      "force on the contact wire in N, up positive",
+                      &l->force_N[i], NULL);
+    if (st)
+      return st;
+    double length = c->spans[span - 1].length_m;
+    if (l->force_position_m[i] > length) {
+      char s[VALUE_SIZE];
+      format_real(s, l->force_position_m[i]);
+      join_key(q, p, "position_m");
+      return fail(r, CATANA_EINVAL, q,
+                  "%s is outside span %zu [0, %g]", s, span, length);
+    }
+    double x = 0.0;
+    for (size_t k = 0; k + 1 < span; ++k)
+      x += c->spans[k].length_m;
+    l->force_span[i] = span;
+    l->force_x_m[i] = x + l->force_position_m[i];
+  }
+  return CATANA_OK;
+}
+
+static int read_load_supports(const reader *r, const cJSON *root,
+                              const catana_case *c, catana_case_load *l) {
+  const cJSON *arr =
+      cJSON_GetObjectItemCaseSensitive(root, "support_height_changes");
+  if (!arr)
+    return CATANA_OK;
+  if (!cJSON_IsArray(arr))
+    return fail_type(r, "support_height_changes", arr,
+                     "an array of {\"support\", \"contact_mm\", "
+                     "\"messenger_mm\"}");
+  size_t n = c->span_count + 1;
+  l->contact_height_change_m = calloc(n, sizeof(double));
+  l->messenger_height_change_m = calloc(n, sizeof(double));
+  int *seen = calloc(n, sizeof *seen);
+  int st = CATANA_OK;
+  if (!l->contact_height_change_m || !l->messenger_height_change_m || !seen)
+    st = fail(r, CATANA_ENOMEM, "support_height_changes", "out of memory");
+  size_t i = 0;
+  for (const cJSON *e = st ? NULL : arr->child; e; e = e->next, ++i) {
+    char p[PATH_SIZE], q[PATH_SIZE];
+    join_index(p, "support_height_changes", i);
+    size_t support = 0;
+    double dc = 0.0, dm = 0.0;
+    st = check_object(r, e, p, load_support_keys, COUNT(load_support_keys));
+    if (!st)
+      st = index_key(r, e, p, "support", n, "the support, from 1", &support);
+    if (!st)
+      st = number_key(r, e, p, "contact_mm", 0, 0.0, ANY_FINITE,
+                      "change of the steady arm's height in mm, up positive",
+                      &dc, NULL);
+    if (!st)
+      st = number_key(r, e, p, "messenger_mm", 0, 0.0, ANY_FINITE,
+                      "change of the messenger support's height in mm, up "
+                      "positive",
+                      &dm, NULL);
+    if (!st && seen[support - 1]) {
+      join_key(q, p, "support");
+      st = fail(r, CATANA_EINVAL, q,
+                "%zu is given twice; expected each support at most once",
+                support);
+    }
+    if (st)
+      break;
+    seen[support - 1] = 1;
+    l->contact_height_change_m[support - 1] = dc * 1e-3;
+    l->messenger_height_change_m[support - 1] = dm * 1e-3;
+  }
+  free(seen);
+  return st;
+}
+
+int catana_case_load_read_file(const char *path, const catana_case *c,
+                               catana_case_load **out, catana_error *err) {
+  reader r = {path ? path : "(null)", err};
+  *out = NULL;
+  if (!path)
+    return fail(&r, CATANA_EINVAL, NULL, "no file name");
+  char *text = NULL;
+  int st = read_all(&r, path, &text);
+  cJSON *root = NULL;
+  if (!st)
+    st = parse_json(&r, text, &root);
+  free(text);
+  if (st)
+    return st;
+  catana_case_load *l = calloc(1, sizeof *l);
+  if (!l)
+    st = fail(&r, CATANA_ENOMEM, NULL, "out of memory");
+  if (!st && !cJSON_IsObject(root))
+    st = fail_type(&r, "", root, "a JSON object (a load)");
+  if (!st)
+    st = check_object(&r, root, "", load_keys, COUNT(load_keys));
+  if (!st)
+    st = read_tension_change(&r, root, "contact_tension_change_N",
+                             c->contact_wire.tension_N,
+                             &l->contact_tension_change_N);
+  if (!st)
+    st = read_tension_change(&r, root, "messenger_tension_change_N",
+                             c->messenger_wire.tension_N,
+                             &l->messenger_tension_change_N);
+  if (!st)
+    st = read_load_forces(&r, root, c, l);
+  if (!st)
+    st = read_load_supports(&r, root, c, l);
+  cJSON_Delete(root);
+  if (st) {
+    catana_case_load_free(l);
+    return st;
+  }
+  *out = l;
+  return CATANA_OK;
+}
+
+void catana_case_load_free(catana_case_load *l) {
+  if (!l)
+    return;
+  free(l->force_span);
+  free(l->force_position_m);
+  free(l->force_x_m);
+  free(l->force_N);
+  free(l->contact_height_change_m);
+  free(l->messenger_height_change_m);
+  free(l);
+}

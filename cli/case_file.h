@@ -153,4 +153,31 @@ const char *catana_case_method_name(catana_method method);
  * `cap` is returned as cap + 1.  Used for "did you mean" hints. */
 size_t catana_case_edit_distance(const char *a, const char *b, size_t cap);
 
+/* ---- a load file (catana analyse --load) ----------------------------------
+ * {"contact_tension_change_N": dT, "messenger_tension_change_N": dT,
+ *  "forces": [{"span": K, "position_m": x, "force_N": F}, ...],
+ *  "support_height_changes": [{"support": I, "contact_mm": d,
+ *                              "messenger_mm": d}, ...]}
+ * every key optional; spans and supports numbered from 1; forces up
+ * positive, on the contact wire; heights up positive. */
+#define CATANA_CASE_LOAD_MAX_FORCES 1000
+
+typedef struct {
+  double contact_tension_change_N;
+  double messenger_tension_change_N;
+  size_t force_count;
+  size_t *force_span;        /* from 1 */
+  double *force_position_m;  /* from the span's left support */
+  double *force_x_m;         /* section coordinate */
+  double *force_N;
+  double *contact_height_change_m;   /* NULL or span_count + 1 */
+  double *messenger_height_change_m; /* NULL or span_count + 1 */
+} catana_case_load;
+
+/* Read and check the load file at `path` against the case `c` (span
+ * numbers, positions inside their span, tensions staying > 0). */
+int catana_case_load_read_file(const char *path, const catana_case *c,
+                               catana_case_load **out, catana_error *err);
+void catana_case_load_free(catana_case_load *l); /* accepts NULL */
+
 #endif

@@ -28,6 +28,8 @@ static const char help[] =
     "                dropper forces, installed and unstretched lengths\n"
     "  elasticity    static elasticity along a span of a section\n"
     "  tension       mid-span sag at T - dT and T + dT, coupled and dead-load\n"
+    "  analyse       equilibrium with the dropper lengths fixed under changed\n"
+    "                tensions, point forces and support heights\n"
     "  help [COMMAND]\n"
     "\n"
     "Without CASE.json a command runs the seed benchmark (the paper's 55 m\n"
@@ -51,6 +53,7 @@ static const command commands[] = {
     {"design", catana_cli_design, &catana_cli_design_text},
     {"elasticity", catana_cli_elasticity, &catana_cli_elasticity_text},
     {"tension", catana_cli_tension, &catana_cli_tension_text},
+    {"analyse", catana_cli_analyse, &catana_cli_analyse_text},
 };
 #define COMMAND_COUNT (sizeof commands / sizeof commands[0])
 

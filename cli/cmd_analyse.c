@@ -1,0 +1,405 @@
+/* catana analyse: the equilibrium of the installed catenary (dropper lengths
+ * fixed at their design values) under changed tensions, point forces on the
+ * contact wire (a static pantograph uplift) and changed support heights
+ * (issue 3, problem 2).  Tension-only droppers: those that go slack are
+ * reported. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "commands.h"
+#include "section_run.h"
+#include "solve.h"
+
+const catana_cli_command_text catana_cli_analyse_text = {
+    "analyse",
+    "usage: catana analyse [CASE.json] [--load LOAD.json] [--force-N F "
+    "[--span K] [--at-m X]] [--contact-tension-change-N D] "
+    "[--messenger-tension-change-N D] [--json]",
+    "usage: catana analyse [CASE.json] [--load LOAD.json] [--force-N F "
+    "[--span K] [--at-m X]]\n"
+    "                      [--contact-tension-change-N D] "
+    "[--messenger-tension-change-N D] [--json]\n"
+    "\n"
+    "Designs the section, fixes the dropper lengths, and finds the\n"
+    "equilibrium under the load: changed tensions, point forces on the\n"
+    "contact wire (up positive: a static pantograph uplift) and changed\n"
+    "support heights.  Droppers are tension-only: the ones that go slack\n"
+    "carry nothing and are reported.  Without a load the design state itself\n"
+    "is analysed (it gives back the target heights and the design forces).\n"
+    "Without CASE.json: the seed span over 10 spans, flexible steady arms.\n"
+    "\n"
+    "options:\n"
+    "  --load FILE       a load file: {\"contact_tension_change_N\",\n"
+    "                    \"messenger_tension_change_N\", \"forces\": [{\"span\",\n"
+    "                    \"position_m\", \"force_N\"}], \"support_height_changes\":\n"
+    "                    [{\"support\", \"contact_mm\", \"messenger_mm\"}]}, every\n"
+    "                    key optional, spans and supports from 1\n"
+    "  --force-N F       one more upward point force F in N on the contact\n"
+    "                    wire (finite, |F| <= 1e6)\n"
+    "  --span K          its span, from 1 (default: the middle span, ceil(n/2))\n"
+    "  --at-m X          its position from the span's left support in m\n"
+    "                    (default: mid-span)\n"
+    "  --contact-tension-change-N D, --messenger-tension-change-N D\n"
+    "                    tension change of the wire in N (replaces the load\n"
+    "                    file's value; T + D must stay > 0)\n"
+    "  --json            print JSON\n"
+    "  -h, --help        this help\n"
+    "\n"
+    "exit status: 0 success, 1 numerical failure (e.g. no equilibrium: every\n"
+    "dropper slack over free steady arms), 2 bad case file, load file or\n"
+    "option.\n"};
+
+enum { OPT_LOAD, OPT_FORCE, OPT_SPAN, OPT_AT, OPT_DT_CONTACT, OPT_DT_MESSENGER,
+       OPT_JSON, OPT_COUNT };
+
+/* The load as the library takes it: the file's (if any) plus the options. */
+typedef struct {
+  catana_case_load *file;
+  catana_section_load load;
+  size_t force_count;
+  size_t *span;       /* from 1 */
+  double *position_m; /* in its span */
+  double *x_m;
+  double *force_N;
+} analyse_load;
+
+static void load_free(analyse_load *l) {
+  catana_case_load_free(l->file);
+  free(l->span);
+  free(l->position_m);
+  free(l->x_m);
+  free(l->force_N);
+}
+
+static int build_load(const catana_cli_command_text *text,
+                      const catana_cli_option *opts, const catana_cli_section *u,
+                      analyse_load *l) {
+  const catana_case *c = u->c;
+  memset(l, 0, sizeof *l);
+  if (opts[OPT_LOAD].given) {
+    catana_error err = {{0}};
+    int st = catana_case_load_read_file(opts[OPT_LOAD].value, c, &l->file,
+                                        &err);
+    if (st) {
+      catana_cli_error("%s", err.message);
+      return catana_cli_exit_status(st);
+    }
+  }
+  if (!opts[OPT_FORCE].given && (opts[OPT_SPAN].given || opts[OPT_AT].given))
+    return catana_cli_usage_error(text, "option '%s' needs '--force-N'",
+                                  opts[OPT_SPAN].given ? "--span" : "--at-m");
+  size_t from_file = l->file ? l->file->force_count : 0;
+  l->force_count = from_file + (opts[OPT_FORCE].given ? 1 : 0);
+  size_t n = l->force_count ? l->force_count : 1;
+  l->span = calloc(n, sizeof *l->span);
+  l->position_m = calloc(n, sizeof(double));
+  l->x_m = calloc(n, sizeof(double));
+  l->force_N = calloc(n, sizeof(double));
+  if (!l->span || !l->position_m || !l->x_m || !l->force_N) {
+    catana_cli_error("analyse: out of memory");
+    return CATANA_EXIT_FAILURE;
+  }
+  for (size_t i = 0; i < from_file; ++i) {
+    l->span[i] = l->file->force_span[i];
+    l->position_m[i] = l->file->force_position_m[i];
+    l->x_m[i] = l->file->force_x_m[i];
+    l->force_N[i] = l->file->force_N[i];
+  }
+  if (opts[OPT_FORCE].given) {
+    size_t i = from_file, spans = c->span_count, span = (spans + 1) / 2;
+    double f = 0.0;
+    if (catana_cli_parse_real(text, "--force-N", opts[OPT_FORCE].value, -1e6,
+                              0, 1e6, "point force in N, up positive", &f))
+      return CATANA_EXIT_USAGE;
+    if (opts[OPT_SPAN].given &&
+        catana_cli_parse_count(text, "--span", opts[OPT_SPAN].value, 1, spans,
+                               &span))
+      return CATANA_EXIT_USAGE;
+    double length = u->in.section.spans[span - 1].length_m, at = length / 2;
+    if (opts[OPT_AT].given &&
+        catana_cli_parse_real(text, "--at-m", opts[OPT_AT].value, 0.0, 0,
+                              length, "position in the span in m", &at))
+      return CATANA_EXIT_USAGE;
+    l->span[i] = span;
+    l->position_m[i] = at;
+    l->x_m[i] = catana_section_support_x(&u->in.section, span - 1) + at;
+    l->force_N[i] = f;
+  }
+  double *dT[2] = {&l->load.contact_tension_change_N,
+                   &l->load.messenger_tension_change_N};
+  const double T[2] = {c->contact_wire.tension_N, c->messenger_wire.tension_N};
+  const char *names[2] = {"--contact-tension-change-N",
+                          "--messenger-tension-change-N"};
+  if (l->file) {
+    *dT[0] = l->file->contact_tension_change_N;
+    *dT[1] = l->file->messenger_tension_change_N;
+  }
+  for (int w = 0; w < 2; ++w) {
+    const catana_cli_option *o = &opts[OPT_DT_CONTACT + w];
+    if (o->given &&
+        catana_cli_parse_real(text, names[w], o->value, -T[w], 1, 1e9,
+                              "tension change in N; T + D > 0", dT[w]))
+      return CATANA_EXIT_USAGE;
+  }
+  l->load.force_count = l->force_count;
+  l->load.force_x_m = l->x_m;
+  l->load.force_N = l->force_N;
+  if (l->file) {
+    l->load.contact_height_change_m = l->file->contact_height_change_m;
+    l->load.messenger_height_change_m = l->file->messenger_height_change_m;
+  }
+  return 0;
+}
+
+static int state_finite(const catana_section_state_summary *s, size_t spans) {
+  for (size_t i = 0; i < s->dropper_count; ++i) {
+    const double v[] = {s->force_N[i], s->length_m[i], s->contact_height_m[i],
+                        s->messenger_height_m[i]};
+    if (!catana_cli_all_finite(v, 4))
+      return 0;
+  }
+  for (size_t i = 0; i <= spans; ++i) {
+    const double v[] = {s->steady_arm_force_N[i],
+                        s->messenger_support_force_N[i],
+                        s->contact_support_height_m[i],
+                        s->messenger_support_height_m[i]};
+    if (!catana_cli_all_finite(v, 4))
+      return 0;
+  }
+  return isfinite(s->total_load_N) && isfinite(s->total_support_force_N);
+}
+
+/* What the output needs beside the state: the design state's heights at the
+ * point forces, and the heights there under the load. */
+typedef struct {
+  const catana_cli_section *u;
+  const analyse_load *l;
+  catana_section_state_summary s;
+  const catana_section_state *state;
+  const catana_section_state *design;
+} report;
+
+static double uplift_m(const report *r, size_t i) {
+  double x = r->l->x_m[i];
+  return catana_section_state_eval(r->state, CATANA_WIRE_CONTACT, x, 0) -
+         catana_section_state_eval(r->design, CATANA_WIRE_CONTACT, x, 0);
+}
+
+static void print_text(catana_cli_text *t, const report *r) {
+  const catana_cli_section *u = r->u;
+  const catana_section_load *ld = &r->l->load;
+  const catana_section_state_summary *s = &r->s;
+  catana_cli_text_printf(t, "%s\n", u->c->name);
+  catana_cli_text_printf(t, "dropper lengths fixed at the design; tension "
+                            "change: contact wire %g N, messenger %g N\n",
+                         ld->contact_tension_change_N,
+                         ld->messenger_tension_change_N);
+  for (size_t i = 0; i < r->l->force_count; ++i)
+    catana_cli_text_printf(t, "point force %g N at span %zu, %.3f m (x = "
+                              "%.3f m): contact wire moves %+.2f mm there\n",
+                           r->l->force_N[i], r->l->span[i],
+                           r->l->position_m[i], r->l->x_m[i],
+                           uplift_m(r, i) * 1e3);
+  catana_cli_text_printf(t, "\n   span  dropper  position (m)  force (N)  "
+                            "design (N)  height (mm)  change (mm)\n");
+  for (size_t i = 0, j = 0; i < s->dropper_count; ++i) {
+    const catana_section_dropper *d = &u->sum.droppers[i];
+    j = i > 0 && u->sum.droppers[i - 1].span == d->span ? j + 1 : 1;
+    catana_cli_text_printf(
+        t, "%7zu %8zu %13.3f %10.2f %11.2f %12.2f %12.2f%s\n", d->span + 1, j,
+        d->position_m, s->force_N[i],
+        d->force_N, s->contact_height_m[i] * 1e3,
+        (s->contact_height_m[i] - d->contact_height_m) * 1e3,
+        s->slack[i] ? "  slack" : "");
+  }
+  catana_cli_text_printf(t, "\nsupport  steady arm (N)  messenger (N)  "
+                            "contact (mm)  messenger (mm)\n");
+  for (size_t k = 0; k <= u->sum.span_count; ++k)
+    catana_cli_text_printf(t, "%7zu %15.2f %14.2f %13.2f %15.2f\n", k + 1,
+                           s->steady_arm_force_N[k],
+                           s->messenger_support_force_N[k],
+                           s->contact_support_height_m[k] * 1e3,
+                           s->messenger_support_height_m[k] * 1e3);
+  catana_cli_text_printf(t, "\nmid-span sag (mm):");
+  for (size_t k = 0; k < u->sum.span_count; ++k)
+    catana_cli_text_printf(
+        t, " %.2f", catana_section_state_midspan_sag(r->state, k) * 1e3);
+  catana_cli_text_printf(t, "\nslack droppers %zu; active-set solves %zu\n",
+                         s->slack_count, s->iterations);
+  catana_cli_text_printf(t, "load %.2f N (weights minus point forces), "
+                            "support forces %.2f N\n",
+                         s->total_load_N, s->total_support_force_N);
+}
+
+static cJSON *result_json(const report *r, int *ok) {
+  const catana_cli_section *u = r->u;
+  const catana_section_load *ld = &r->l->load;
+  const catana_section_state_summary *s = &r->s;
+  cJSON *o = cJSON_CreateObject();
+  if (!o) {
+    *ok = 0;
+    return NULL;
+  }
+  catana_cli_json_string(o, "case", u->c->name, ok);
+  cJSON *lo = catana_cli_json_add(o, "load", cJSON_CreateObject(), ok);
+  if (lo) {
+    catana_cli_json_number(lo, "contact_tension_change_N",
+                           ld->contact_tension_change_N, ok);
+    catana_cli_json_number(lo, "messenger_tension_change_N",
+                           ld->messenger_tension_change_N, ok);
+    cJSON *fs = catana_cli_json_add(lo, "forces", cJSON_CreateArray(), ok);
+    for (size_t i = 0; fs && i < r->l->force_count; ++i) {
+      cJSON *f = catana_cli_json_add(fs, NULL, cJSON_CreateObject(), ok);
+      if (!f)
+        break;
+      catana_cli_json_number(f, "span", (double)r->l->span[i], ok);
+      catana_cli_json_number(f, "position_m", r->l->position_m[i], ok);
+      catana_cli_json_number(f, "x_m", r->l->x_m[i], ok);
+      catana_cli_json_number(f, "force_N", r->l->force_N[i], ok);
+      catana_cli_json_number(f, "uplift_mm", uplift_m(r, i) * 1e3, ok);
+    }
+    cJSON *hs = catana_cli_json_add(lo, "support_height_changes",
+                                    cJSON_CreateArray(), ok);
+    for (size_t k = 0; hs && ld->contact_height_change_m &&
+                       k <= u->sum.span_count;
+         ++k) {
+      if (ld->contact_height_change_m[k] == 0.0 &&
+          ld->messenger_height_change_m[k] == 0.0)
+        continue;
+      cJSON *h = catana_cli_json_add(hs, NULL, cJSON_CreateObject(), ok);
+      if (!h)
+        break;
+      catana_cli_json_number(h, "support", (double)(k + 1), ok);
+      catana_cli_json_number(h, "contact_mm",
+                             ld->contact_height_change_m[k] * 1e3, ok);
+      catana_cli_json_number(h, "messenger_mm",
+                             ld->messenger_height_change_m[k] * 1e3, ok);
+    }
+  }
+  catana_cli_json_number(o, "iterations", (double)s->iterations, ok);
+  catana_cli_json_number(o, "slack_count", (double)s->slack_count, ok);
+  cJSON *spans = catana_cli_json_add(o, "spans", cJSON_CreateArray(), ok);
+  size_t i = 0;
+  for (size_t k = 0; spans && k < u->sum.span_count; ++k) {
+    cJSON *sp = catana_cli_json_add(spans, NULL, cJSON_CreateObject(), ok);
+    if (!sp)
+      break;
+    catana_cli_json_number(sp, "index", (double)(k + 1), ok);
+    catana_cli_json_number(
+        sp, "midspan_sag_mm",
+        catana_section_state_midspan_sag(r->state, k) * 1e3, ok);
+    cJSON *ds = catana_cli_json_add(sp, "droppers", cJSON_CreateArray(), ok);
+    for (; ds && i < s->dropper_count && u->sum.droppers[i].span == k; ++i) {
+      const catana_section_dropper *d = &u->sum.droppers[i];
+      cJSON *e = catana_cli_json_add(ds, NULL, cJSON_CreateObject(), ok);
+      if (!e)
+        break;
+      catana_cli_json_number(e, "position_m", d->position_m, ok);
+      catana_cli_json_number(e, "force_N", s->force_N[i], ok);
+      catana_cli_json_number(e, "design_force_N", d->force_N, ok);
+      catana_cli_json_bool(e, "slack", s->slack[i], ok);
+      catana_cli_json_number(e, "length_m", s->length_m[i], ok);
+      catana_cli_json_number(e, "design_length_m", d->length_m, ok);
+      catana_cli_json_number(e, "contact_height_mm",
+                             s->contact_height_m[i] * 1e3, ok);
+      catana_cli_json_number(
+          e, "contact_height_change_mm",
+          (s->contact_height_m[i] - d->contact_height_m) * 1e3, ok);
+      catana_cli_json_number(e, "messenger_height_mm",
+                             s->messenger_height_m[i] * 1e3, ok);
+    }
+  }
+  cJSON *sup = catana_cli_json_add(o, "supports", cJSON_CreateArray(), ok);
+  for (size_t k = 0; sup && k <= u->sum.span_count; ++k) {
+    cJSON *e = catana_cli_json_add(sup, NULL, cJSON_CreateObject(), ok);
+    if (!e)
+      break;
+    catana_cli_json_number(e, "index", (double)(k + 1), ok);
+    catana_cli_json_number(e, "x_m",
+                           catana_section_support_x(&u->in.section, k), ok);
+    catana_cli_json_number(e, "steady_arm_force_N", s->steady_arm_force_N[k],
+                           ok);
+    catana_cli_json_number(e, "messenger_support_force_N",
+                           s->messenger_support_force_N[k], ok);
+    catana_cli_json_number(e, "contact_height_mm",
+                           s->contact_support_height_m[k] * 1e3, ok);
+    catana_cli_json_number(e, "messenger_height_mm",
+                           s->messenger_support_height_m[k] * 1e3, ok);
+  }
+  catana_cli_json_number(o, "total_load_N", s->total_load_N, ok);
+  catana_cli_json_number(o, "total_support_force_N", s->total_support_force_N,
+                         ok);
+  return o;
+}
+
+int catana_cli_analyse(int argc, char **argv) {
+  const catana_cli_command_text *text = &catana_cli_analyse_text;
+  catana_cli_option opts[OPT_COUNT] = {
+      {"--load", "LOAD.json", 0, NULL},
+      {"--force-N", "F", 0, NULL},
+      {"--span", "K", 0, NULL},
+      {"--at-m", "X", 0, NULL},
+      {"--contact-tension-change-N", "D", 0, NULL},
+      {"--messenger-tension-change-N", "D", 0, NULL},
+      {"--json", NULL, 0, NULL}};
+  const char *path = NULL;
+  int st = catana_cli_parse_options(text, argc, argv, opts, OPT_COUNT, &path);
+  if (st >= 0)
+    return st;
+  catana_cli_section u;
+  analyse_load l;
+  memset(&l, 0, sizeof l);
+  st = catana_cli_section_load("analyse", path, &u);
+  if (!st)
+    st = build_load(text, opts, &u, &l);
+  catana_section_state *state = NULL, *design = NULL;
+  catana_cli_text out = {0};
+  report r = {&u, &l, {0}, NULL, NULL};
+  if (!st) {
+    catana_error err = {{0}};
+    int ls = catana_section_analyse(u.d, &l.load, &state, &err);
+    if (!ls)
+      ls = catana_section_analyse(u.d, NULL, &design, &err);
+    if (ls)
+      st = catana_cli_library_error("analyse", u.c, ls, &err);
+  }
+  if (!st) {
+    catana_section_state_get(state, &r.s);
+    r.state = state;
+    r.design = design;
+    int finite = r.s.dropper_count == u.sum.dropper_count &&
+                 state_finite(&r.s, u.sum.span_count);
+    for (size_t i = 0; finite && i < l.force_count; ++i)
+      finite = isfinite(uplift_m(&r, i));
+    if (!finite) {
+      catana_cli_error("analyse: %s: %s: the equilibrium holds a non-finite "
+                       "value (numerical failure)",
+                       u.c->source, u.c->name);
+      st = CATANA_EXIT_FAILURE;
+    }
+  }
+  if (!st) {
+    int ok = 1;
+    if (opts[OPT_JSON].given) {
+      cJSON *doc = result_json(&r, &ok);
+      if (doc)
+        catana_cli_json_print(doc, &out, &ok);
+      cJSON_Delete(doc);
+    } else {
+      print_text(&out, &r);
+    }
+    if (!ok || out.failed) {
+      catana_cli_error("analyse: out of memory while formatting the output");
+      st = CATANA_EXIT_FAILURE;
+    }
+  }
+  if (!st)
+    st = catana_cli_text_write(&out, stdout);
+  catana_section_state_free(state);
+  catana_section_state_free(design);
+  load_free(&l);
+  catana_cli_text_free(&out);
+  catana_cli_section_free(&u);
+  return st;
+}
