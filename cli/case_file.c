@@ -1306,6 +1306,11 @@ int catana_case_section_input(const catana_case *c, catana_case_section *out,
     return fail(&r, CATANA_EINVAL, "steady_arm.model",
                 "\"pinned\" is a single-span check case; the section model "
                 "takes \"rigid\" or \"flexible\"");
+  if (c->method == CATANA_METHOD_MODAL)
+    return fail(&r, CATANA_EINVAL, "solver.method",
+                "\"modal\" is a single-span method ('catana droppers'); the "
+                "section model takes \"fem\" (or \"exact\", the same "
+                "exact elements)");
   size_t n = c->span_count, total = 0;
   for (size_t k = 0; k < n; ++k)
     total += c->spans[k].dropper_count;

@@ -98,6 +98,8 @@ static void print_text(catana_cli_text *t, const catana_cli_section *u) {
                          c->messenger_spring ? "spring" : "rigid");
   if (c->messenger_spring)
     catana_cli_text_printf(t, " (%g N/m)", c->messenger_stiffness_N_m);
+  if (c->has_supports)
+    catana_cli_text_printf(t, " (unless \"supports\" says otherwise)");
   if (sec->element == CATANA_ELEMENT_CUBIC)
     catana_cli_text_printf(t, "; Hermite cubic elements <= %g m\n",
                            sec->element_length_m);

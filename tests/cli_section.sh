@@ -112,7 +112,7 @@ expect 2 "cannot open" design "$tmp/nosuch.json"
 
 # ---- bad case files for the section keys ---------------------------------
 while IFS='|' read -r file fragment; do
-  for c in design elasticity tension; do
+  for c in design elasticity tension analyse; do
     expect 2 "$data/$file: $fragment" "$c" "$data/$file"
   done
 done <<'LIST'
@@ -128,9 +128,16 @@ sec_bad_messenger_support.json|messenger_support.stiffness_N_m: -1.0 is not allo
 sec_bad_continuous.json|messenger.continuous: "yes" is a string; expected true or false
 sec_bad_pinned.json|steady_arm.model: "pinned" is a single-span check case
 sec_bad_span_droppers_key.json|spans[0].droppers.mass_kg_m: unknown key (allowed here:
+sec_bad_modal.json|solver.method: "modal" is a single-span method
+sec_bad_span_length.json|spans[1].length_m: -10.0 is not allowed; expected a number (span length in m, > 0)
+sec_bad_supports_count.json|supports: has 2 entries; expected 3, one per support of the 2 spans
+sec_bad_supports_key.json|supports[1].steady_arm.stifness_N_m: unknown key; did you mean 'stiffness_N_m'?
 LIST
 # the single-span commands refuse a section
 expect 2 "spans: this command takes one span" droppers "$examples/seed_10_spans.json"
 expect 2 "spans: this command takes one span" modes "$data/sec_good_unequal.json"
+single=$tmp/single_with_supports.json
+sed 's/"steady_arm"/"supports": [{}, {"contact_height_m": 0.1}], "steady_arm"/' "$examples/seed_rigid.json" >"$single"
+expect 2 "supports: this command takes one span" droppers "$single"
 
 finish cli_section

@@ -164,8 +164,35 @@ static void cubic_elements_should_converge_to_the_exact_design(void **state) {
     prev = e;
     catana_section_design_free(dc);
   }
-  assert_true(prev < 0.05);
   catana_section_design_free(d);
+  /* issue 3's acceptance at h = 0.05 m: forces to 0.01 N, lengths to
+   * 0.05 mm against the exact element, on one rigid span and on the central
+   * span of ten with flexible steady arms */
+  const struct {
+    size_t n;
+    catana_steady_arm_model arm;
+  } cases[2] = {{1, CATANA_STEADY_ARM_RIGID}, {10, CATANA_STEADY_ARM_FLEXIBLE}};
+  for (int k = 0; k < 2; k++) {
+    seed_section_case(&c, cases[k].n, cases[k].arm);
+    for (size_t i = 0; i <= cases[k].n; i++)
+      c.supports[i].steady_arm.stiffness_N_m = 2000.0;
+    d = design_ok(&c.sec);
+    catana_section_design_get(d, &ex);
+    c.sec.element = CATANA_ELEMENT_CUBIC;
+    c.sec.element_length_m = 0.05;
+    catana_section_design *dc = design_ok(&c.sec);
+    catana_section_design_summary sm;
+    catana_section_design_get(dc, &sm);
+    size_t first = 9 * ((cases[k].n - 1) / 2);
+    for (size_t j = first; j < first + 9; j++) {
+      expect_close(sm.droppers[j].force_N, ex.droppers[j].force_N, 0.01,
+                   "cubic h 0.05 m: force");
+      expect_close(sm.droppers[j].length_m, ex.droppers[j].length_m, 0.05e-3,
+                   "cubic h 0.05 m: length");
+    }
+    catana_section_design_free(dc);
+    catana_section_design_free(d);
+  }
 }
 
 /* ---- equilibrium and the design state -------------------------------- */
@@ -692,6 +719,89 @@ static void tension_sensitivity_should_compare_both_models(void **state) {
   catana_section_design_free(d);
 }
 
+/* The dead-load model is the seed's single span: the contact wire clamped
+ * at its design support heights, its weight and the design dropper forces
+ * (less the clamps) as loads.  The exact span solver (deflection.h, an
+ * independent method) gives the mid-span sag of that span at T - dT and
+ * T + dT. */
+static void deadload_model_should_match_the_exact_clamped_span(void **state) {
+  (void)state;
+  section_case c;
+  seed_section_case(&c, 10, CATANA_STEADY_ARM_FLEXIBLE);
+  for (size_t i = 0; i <= 10; i++)
+    c.supports[i].steady_arm.stiffness_N_m = 2000.0;
+  catana_section_design *d = design_ok(&c.sec);
+  catana_section_design_summary sm;
+  catana_section_design_get(d, &sm);
+  catana_tension_result *r = NULL;
+  assert_int_equal(catana_section_tension_sensitivity(d, 500.0, CATANA_TENSION_CONTACT, &r, NULL),
+                   CATANA_OK);
+  const catana_wire *w = &c.sec.contact_wire;
+  for (size_t span = 0; span < 10; span += 4) {
+    double pos[9], f[9];
+    for (size_t j = 0; j < 9; j++) {
+      pos[j] = sm.droppers[9 * span + j].position_m;
+      f[j] = sm.droppers[9 * span + j].force_N - 0.195 * 9.81;
+    }
+    for (int sign = -1; sign <= 1; sign += 2) {
+      catana_span sp = {{55.0, w->bending_stiffness_Nm2,
+                         w->tension_N + sign * 500.0, w->mass_kg_m},
+                        catana_end_clamped(sm.contact_support_height_m[span]),
+                        catana_end_clamped(sm.contact_support_height_m[span + 1])};
+      catana_loads ld = {w->mass_kg_m * 9.81, 9, pos, f};
+      catana_deflection *y = NULL;
+      assert_int_equal(catana_exact_solve(&sp, &ld, &y, NULL), CATANA_OK);
+      double sag = -catana_deflection_eval(y, 27.5, 0);
+      double got = sign < 0 ? r->deadload_minus_sag_m[span] : r->deadload_plus_sag_m[span];
+      print_message("dead load, span %zu, T %+d N: %.6f mm, exact clamped span %.6f mm\n",
+                    span + 1, sign * 500, 1e3 * got, 1e3 * sag);
+      expect_close(got, sag, 1e-9, "dead-load sag vs exact clamped span");
+      catana_deflection_free(y);
+    }
+  }
+  catana_tension_result_free(r);
+  catana_section_design_free(d);
+}
+
+/* Far from the ends, a section of identical spans is periodic: each span
+ * is a one-span section whose steady arms have half the stiffness (each
+ * interior arm is shared by two spans), the contact wire has zero slope at
+ * the supports by symmetry and the hinged messenger is pinned there.  The
+ * end effect dies out within a few spans, so the central span of ten must
+ * agree with that one-span section under every tension change.  (A
+ * separate numpy implementation with cubic elements, written in review,
+ * gave 64.93 / 45.57 mm for +-500 N on both wires.) */
+static void central_span_tension_change_should_be_the_periodic_span(void **state) {
+  (void)state;
+  section_case ten, one;
+  seed_section_case(&ten, 10, CATANA_STEADY_ARM_FLEXIBLE);
+  seed_section_case(&one, 1, CATANA_STEADY_ARM_FLEXIBLE);
+  for (size_t i = 0; i <= 10; i++)
+    ten.supports[i].steady_arm.stiffness_N_m = 2000.0;
+  one.supports[0].steady_arm.stiffness_N_m = 1000.0;
+  one.supports[1].steady_arm.stiffness_N_m = 1000.0;
+  catana_section_design *dt = design_ok(&ten.sec), *d1 = design_ok(&one.sec);
+  const catana_tension_wires w[3] = {CATANA_TENSION_BOTH, CATANA_TENSION_CONTACT,
+                                     CATANA_TENSION_MESSENGER};
+  for (int k = 0; k < 3; k++) {
+    catana_tension_result *rt = NULL, *r1 = NULL;
+    assert_int_equal(catana_section_tension_sensitivity(dt, 500.0, w[k], &rt, NULL),
+                     CATANA_OK);
+    assert_int_equal(catana_section_tension_sensitivity(d1, 500.0, w[k], &r1, NULL),
+                     CATANA_OK);
+    print_message("wires %d: span 5 of 10 %.6f / %.6f mm, periodic span %.6f / "
+                  "%.6f mm\n", (int)w[k], 1e3 * rt->minus_sag_m[4],
+                  1e3 * rt->plus_sag_m[4], 1e3 * r1->minus_sag_m[0],
+                  1e3 * r1->plus_sag_m[0]);
+    expect_close(rt->minus_sag_m[4], r1->minus_sag_m[0], 1e-6, "T - dT, periodic");
+    expect_close(rt->plus_sag_m[4], r1->plus_sag_m[0], 1e-6, "T + dT, periodic");
+    catana_tension_result_free(rt);
+    catana_tension_result_free(r1);
+  }
+  catana_section_design_free(dt);
+  catana_section_design_free(d1);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(one_span_section_should_match_the_exact_span_design),
@@ -709,6 +819,8 @@ int main(void) {
       cmocka_unit_test(ten_span_elasticity_should_be_fast),
       cmocka_unit_test(large_station_force_should_slacken_and_soften),
       cmocka_unit_test(tension_sensitivity_should_compare_both_models),
+      cmocka_unit_test(deadload_model_should_match_the_exact_clamped_span),
+      cmocka_unit_test(central_span_tension_change_should_be_the_periodic_span),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

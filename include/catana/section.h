@@ -246,9 +246,10 @@ typedef struct {
   size_t span_count;
   /* per span, m, positive down: coupled model (dropper lengths fixed) ... */
   double *nominal_sag_m, *minus_sag_m, *plus_sag_m;
-  /* ... and the seed's dead-load model (method.md section 4): each wire
-   * alone, held at its design support heights, the design dropper forces as
-   * fixed loads.  Only the contact wire's sag is reported. */
+  /* ... and the seed's dead-load model (method.md section 4): the contact
+   * wire alone, clamped at its design height at every support, the design
+   * dropper forces as fixed loads.  Only the contact wire's sag is
+   * reported. */
   double *deadload_minus_sag_m, *deadload_plus_sag_m;
   size_t iterations; /* active-set solves of the two coupled states */
 } catana_tension_result;

@@ -133,8 +133,14 @@ static void cache_store(sec_an *a) {
     e->ab = malloc(size * sizeof *e->ab);
     e->size = e->ab ? size : 0;
   }
-  if (!e->W || !e->ab) /* no memory for the cache: just do not cache */
+  if (!e->W || !e->ab) { /* no memory for the cache: empty the slot */
+    free(e->W);
+    free(e->ab);
+    e->W = NULL;
+    e->ab = NULL;
+    e->size = 0;
     return;
+  }
   memcpy(e->W, a->W, nd);
   memcpy(e->ab, a->sys.ab, size * sizeof *e->ab);
   e->used = ++a->clock;

@@ -53,9 +53,8 @@ static int elasticity_run(sec_an *a, const double *x_sec,
   size_t ns = r->station_count, nd = a->mesh.dropper_count;
   size_t *node = malloc(ns * sizeof *node);
   double *y0 = malloc(ns * sizeof *y0);
-  unsigned char *W0 = malloc(nd + 1);
   int st = CATANA_OK;
-  if (!node || !y0 || !W0) {
+  if (!node || !y0) {
     st = catana_fail(err, CATANA_ENOMEM, "out of memory for %zu stations", ns);
     goto done;
   }
@@ -63,7 +62,6 @@ static int elasticity_run(sec_an *a, const double *x_sec,
     node[i] = (size_t)sec_mesh_find(&a->mesh, x_sec[i]);
   if ((st = sec_an_solve(a, err))) /* the design state */
     goto done;
-  memcpy(W0, a->W, nd);
   for (size_t i = 0; i < ns; i++)
     y0[i] = a->v[DOF(node[i], DOF_CY)];
   for (size_t i = 0; i < ns; i++)
@@ -83,7 +81,6 @@ static int elasticity_run(sec_an *a, const double *x_sec,
 done:
   free(node);
   free(y0);
-  free(W0);
   return st;
 }
 
@@ -188,9 +185,10 @@ static int coupled_sag(const catana_section_design *d, double dTc, double dTm,
   return st;
 }
 
-/* Dead-load model (method.md section 4): the contact wire alone, held at its
- * design support heights (zero slope at the ends), under its weight and the
- * design dropper forces and clamps as fixed loads. */
+/* Dead-load model (method.md section 4): the contact wire alone, clamped at
+ * its design support heights (zero slope at every support: each span is the
+ * seed's single span), under its weight and the design dropper forces and
+ * clamps as fixed loads. */
 static int deadload_sag(const catana_section_design *d, double dTc, double *sag,
                         catana_error *err) {
   const catana_section *s = &d->in;
@@ -211,11 +209,11 @@ static int deadload_sag(const catana_section_design *d, double dTc, double *sag,
   for (size_t i = 0; i < nn; i++)
     for (int k = DOF_MY; k <= DOF_MR; k++)
       sys.fixed[DOF(i, k)] = 1;
-  sys.fixed[DOF(0, DOF_CT)] = sys.fixed[DOF(nn - 1, DOF_CT)] = 1;
   for (size_t i = 0; i <= s->span_count; i++) {
     size_t c = DOF(m->support_node[i], DOF_CY);
     sys.fixed[c] = 1;
     sys.off[c] = d->contact_support_height_m[i];
+    sys.fixed[DOF(m->support_node[i], DOF_CT)] = 1; /* clamped (method.md s. 4) */
   }
   if ((st = sec_sys_number(&sys, m, err)))
     goto done;
