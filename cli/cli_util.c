@@ -486,3 +486,39 @@ int catana_cli_parse_choice(const catana_cli_command_text *text,
         list);
   return -1;
 }
+
+int catana_cli_write_files(const char *command, const char *dir,
+                           const char *const *names,
+                           const catana_cli_text *texts, size_t count) {
+  char message[CATANA_ERROR_MESSAGE_SIZE];
+  if (catana_cli_make_directory(dir) != 0) {
+    catana_cli_error("%s: --csv %s: cannot create the directory: %s", command,
+                     dir, strerror(errno));
+    return CATANA_EXIT_USAGE;
+  }
+  catana_cli_pending_file *files = calloc(count ? count : 1, sizeof *files);
+  if (!files) {
+    catana_cli_error("%s: --csv: out of memory", command);
+    return CATANA_EXIT_FAILURE;
+  }
+  int st = CATANA_EXIT_OK;
+  for (size_t i = 0; i < count && !st; ++i) {
+    char path[4096];
+    snprintf(path, sizeof path, "%s/%s", dir, names[i]);
+    if (texts[i].failed) {
+      catana_cli_error("%s: --csv: out of memory", command);
+      st = CATANA_EXIT_FAILURE;
+    } else if (catana_cli_prepare_file(path, &texts[i], &files[i], message)) {
+      catana_cli_error("%s: --csv: %s", command, message);
+      st = CATANA_EXIT_USAGE;
+    }
+    if (st)
+      catana_cli_discard_files(files, i);
+  }
+  if (!st && catana_cli_commit_files(files, count, message) != 0) {
+    catana_cli_error("%s: --csv: %s", command, message);
+    st = CATANA_EXIT_USAGE;
+  }
+  free(files);
+  return st;
+}

@@ -129,6 +129,12 @@ int catana_cli_commit_files(catana_cli_pending_file *files, size_t count,
 /* Remove the temporary files (after a failure) and free the names. */
 void catana_cli_discard_files(catana_cli_pending_file *files, size_t count);
 
+/* Write texts[i] to DIR/names[i] (DIR is created), all files or none;
+ * 0, or the exit status after "catana: COMMAND: --csv ...: message". */
+int catana_cli_write_files(const char *command, const char *dir,
+                           const char *const *names,
+                           const catana_cli_text *texts, size_t count);
+
 /* The shortest of %.15g and %.17g that reads back as `v` (what cJSON
  * prints), into buf of at least 32 bytes. */
 const char *catana_cli_format_number(char *buf, double v);

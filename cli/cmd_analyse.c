@@ -15,11 +15,13 @@ const catana_cli_command_text catana_cli_analyse_text = {
     "analyse",
     "usage: catana analyse [CASE.json] [--load LOAD.json] [--force-N F "
     "[--span K] [--at-m X]] [--contact-tension-change-N D] "
-    "[--messenger-tension-change-N D] [--json]",
+    "[--messenger-tension-change-N D] [--profile-step-m S] [--json] "
+    "[--csv DIR]",
     "usage: catana analyse [CASE.json] [--load LOAD.json] [--force-N F "
     "[--span K] [--at-m X]]\n"
     "                      [--contact-tension-change-N D] "
-    "[--messenger-tension-change-N D] [--json]\n"
+    "[--messenger-tension-change-N D]\n"
+    "                      [--profile-step-m S] [--json] [--csv DIR]\n"
     "\n"
     "Designs the section, fixes the dropper lengths, and finds the\n"
     "equilibrium under the load: changed tensions, point forces on the\n"
@@ -43,7 +45,12 @@ const catana_cli_command_text catana_cli_analyse_text = {
     "  --contact-tension-change-N D, --messenger-tension-change-N D\n"
     "                    tension change of the wire in N (replaces the load\n"
     "                    file's value; T + D must stay > 0)\n"
+    "  --profile-step-m S  heights of both wires every S m along every span\n"
+    "                    (supports included): a \"profile\" in the JSON, and\n"
+    "                    the spacing of DIR/profile.csv (default 0.5)\n"
     "  --json            print JSON\n"
+    "  --csv DIR         also write DIR/analyse.csv (one row per dropper) and\n"
+    "                    DIR/profile.csv (x_m, span, both heights)\n"
     "  -h, --help        this help\n"
     "\n"
     "exit status: 0 success, 1 numerical failure (e.g. no equilibrium: every\n"
@@ -51,7 +58,9 @@ const catana_cli_command_text catana_cli_analyse_text = {
     "option.\n"};
 
 enum { OPT_LOAD, OPT_FORCE, OPT_SPAN, OPT_AT, OPT_DT_CONTACT, OPT_DT_MESSENGER,
-       OPT_JSON, OPT_COUNT };
+       OPT_PROFILE, OPT_JSON, OPT_CSV, OPT_COUNT };
+
+#define MAX_PROFILE_POINTS 1000000
 
 /* The load as the library takes it: the file's (if any) plus the options. */
 typedef struct {
@@ -178,7 +187,72 @@ typedef struct {
   catana_section_state_summary s;
   const catana_section_state *state;
   const catana_section_state *design;
+  double profile_step_m; /* 0: no profile in the JSON */
 } report;
+
+/* Profile stations of span k: 0, S, 2S, ... and l; their count. */
+static size_t profile_count(double length_m, double step_m) {
+  return (size_t)ceil(length_m / step_m - 1e-9) + 1;
+}
+
+static double profile_x(double length_m, double step_m, size_t i, size_t n) {
+  return i + 1 == n ? length_m : (double)i * step_m;
+}
+
+/* Calls `row` for every profile point, span by span (a support shared by
+ * two spans appears once). */
+static void profile_each(const report *r, double step,
+                         void (*row)(void *ctx, size_t span, double x_m,
+                                     double contact_m, double messenger_m),
+                         void *ctx) {
+  const catana_section *sec = &r->u->in.section;
+  for (size_t k = 0; k < sec->span_count; ++k) {
+    double x0 = catana_section_support_x(sec, k), l = sec->spans[k].length_m;
+    size_t n = profile_count(l, step);
+    for (size_t i = k == 0 ? 0 : 1; i < n; ++i) {
+      double x = x0 + profile_x(l, step, i, n);
+      row(ctx, k + 1, x,
+          catana_section_state_eval(r->state, CATANA_WIRE_CONTACT, x, 0),
+          catana_section_state_eval(r->state, CATANA_WIRE_MESSENGER, x, 0));
+    }
+  }
+}
+
+typedef struct {
+  cJSON *array;
+  int *ok;
+} json_rows;
+
+static void json_row(void *ctx, size_t span, double x_m, double contact_m,
+                     double messenger_m) {
+  json_rows *j = ctx;
+  cJSON *e = *j->ok ? catana_cli_json_add(j->array, NULL, cJSON_CreateObject(),
+                                          j->ok)
+                    : NULL;
+  if (!e)
+    return;
+  catana_cli_json_number(e, "x_m", x_m, j->ok);
+  catana_cli_json_number(e, "span", (double)span, j->ok);
+  catana_cli_json_number(e, "contact_height_mm", contact_m * 1e3, j->ok);
+  catana_cli_json_number(e, "messenger_height_mm", messenger_m * 1e3, j->ok);
+}
+
+static void csv_row(void *ctx, size_t span, double x_m, double contact_m,
+                    double messenger_m) {
+  char a[32], b[32], c[32];
+  catana_cli_text_printf(ctx, "%s,%zu,%s,%s\n",
+                         catana_cli_format_number(a, x_m), span,
+                         catana_cli_format_number(b, contact_m * 1e3),
+                         catana_cli_format_number(c, messenger_m * 1e3));
+}
+
+static void finite_row(void *ctx, size_t span, double x_m, double contact_m,
+                       double messenger_m) {
+  (void)span;
+  int *finite = ctx;
+  *finite = *finite && isfinite(x_m) && isfinite(contact_m) &&
+            isfinite(messenger_m);
+}
 
 static double uplift_m(const report *r, size_t i) {
   double x = r->l->x_m[i];
@@ -330,7 +404,47 @@ static cJSON *result_json(const report *r, int *ok) {
   catana_cli_json_number(o, "total_load_N", s->total_load_N, ok);
   catana_cli_json_number(o, "total_support_force_N", s->total_support_force_N,
                          ok);
+  if (r->profile_step_m > 0.0) {
+    json_rows rows = {catana_cli_json_add(o, "profile", cJSON_CreateArray(),
+                                          ok),
+                      ok};
+    if (rows.array)
+      profile_each(r, r->profile_step_m, json_row, &rows);
+  }
   return o;
+}
+
+static int write_csv(const char *dir, const report *r, double step) {
+  const catana_section_state_summary *s = &r->s;
+  const catana_section_design_summary *ds = &r->u->sum;
+  catana_cli_text t[2] = {{0}, {0}};
+  catana_cli_text_append(&t[0], "span,dropper,position_m,force_N,"
+                                "design_force_N,slack,length_m,"
+                                "contact_height_mm,contact_height_change_mm,"
+                                "messenger_height_mm\n");
+  for (size_t i = 0, j = 0; i < s->dropper_count; ++i) {
+    const catana_section_dropper *d = &ds->droppers[i];
+    j = i > 0 && ds->droppers[i - 1].span == d->span ? j + 1 : 1;
+    char a[32], b[32], c[32], e[32], f[32], g[32], h[32];
+    catana_cli_text_printf(
+        &t[0], "%zu,%zu,%s,%s,%s,%d,%s,%s,%s,%s\n", d->span + 1, j,
+        catana_cli_format_number(a, d->position_m),
+        catana_cli_format_number(b, s->force_N[i]),
+        catana_cli_format_number(c, d->force_N), s->slack[i],
+        catana_cli_format_number(e, s->length_m[i]),
+        catana_cli_format_number(f, s->contact_height_m[i] * 1e3),
+        catana_cli_format_number(
+            g, (s->contact_height_m[i] - d->contact_height_m) * 1e3),
+        catana_cli_format_number(h, s->messenger_height_m[i] * 1e3));
+  }
+  catana_cli_text_append(&t[1],
+                         "x_m,span,contact_height_mm,messenger_height_mm\n");
+  profile_each(r, step, csv_row, &t[1]);
+  const char *names[2] = {"analyse.csv", "profile.csv"};
+  int st = catana_cli_write_files("analyse", dir, names, t, 2);
+  catana_cli_text_free(&t[0]);
+  catana_cli_text_free(&t[1]);
+  return st;
 }
 
 int catana_cli_analyse(int argc, char **argv) {
@@ -342,20 +456,38 @@ int catana_cli_analyse(int argc, char **argv) {
       {"--at-m", "X", 0, NULL},
       {"--contact-tension-change-N", "D", 0, NULL},
       {"--messenger-tension-change-N", "D", 0, NULL},
-      {"--json", NULL, 0, NULL}};
+      {"--profile-step-m", "S", 0, NULL},
+      {"--json", NULL, 0, NULL},
+      {"--csv", "DIR", 0, NULL}};
   const char *path = NULL;
   int st = catana_cli_parse_options(text, argc, argv, opts, OPT_COUNT, &path);
   if (st >= 0)
     return st;
+  double step = 0.5;
+  if (opts[OPT_PROFILE].given &&
+      catana_cli_parse_real(text, "--profile-step-m", opts[OPT_PROFILE].value,
+                            0.0, 1, 1e4, "profile spacing in m", &step))
+    return CATANA_EXIT_USAGE;
   catana_cli_section u;
   analyse_load l;
   memset(&l, 0, sizeof l);
   st = catana_cli_section_load("analyse", path, &u);
   if (!st)
     st = build_load(text, opts, &u, &l);
+  if (!st && (opts[OPT_PROFILE].given || opts[OPT_CSV].given)) {
+    double points = 0.0;
+    for (size_t k = 0; k < u.in.section.span_count; ++k)
+      points += u.in.section.spans[k].length_m / step + 1.0;
+    if (points > MAX_PROFILE_POINTS)
+      st = catana_cli_usage_error(
+          text, "option '--profile-step-m': %g m gives more than %d profile "
+                "points over the section; expected a larger step",
+          step, MAX_PROFILE_POINTS);
+  }
   catana_section_state *state = NULL, *design = NULL;
   catana_cli_text out = {0};
-  report r = {&u, &l, {0}, NULL, NULL};
+  report r = {&u, &l, {0}, NULL, NULL,
+              opts[OPT_PROFILE].given ? step : 0.0};
   if (!st) {
     catana_error err = {{0}};
     int ls = catana_section_analyse(u.d, &l.load, &state, &err);
@@ -372,6 +504,8 @@ int catana_cli_analyse(int argc, char **argv) {
                  state_finite(&r.s, u.sum.span_count);
     for (size_t i = 0; finite && i < l.force_count; ++i)
       finite = isfinite(uplift_m(&r, i));
+    if (finite && (opts[OPT_PROFILE].given || opts[OPT_CSV].given))
+      profile_each(&r, step, finite_row, &finite);
     if (!finite) {
       catana_cli_error("analyse: %s: %s: the equilibrium holds a non-finite "
                        "value (numerical failure)",
@@ -394,6 +528,8 @@ int catana_cli_analyse(int argc, char **argv) {
       st = CATANA_EXIT_FAILURE;
     }
   }
+  if (!st && opts[OPT_CSV].given)
+    st = write_csv(opts[OPT_CSV].value, &r, step);
   if (!st)
     st = catana_cli_text_write(&out, stdout);
   catana_section_state_free(state);

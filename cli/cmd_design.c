@@ -219,14 +219,6 @@ static cJSON *design_json(const catana_cli_section *u, const cJSON *warnings,
 }
 
 static int write_csv(const char *dir, const catana_cli_section *u) {
-  char message[CATANA_ERROR_MESSAGE_SIZE];
-  catana_cli_pending_file file;
-  memset(&file, 0, sizeof file);
-  if (catana_cli_make_directory(dir) != 0) {
-    catana_cli_error("design: --csv %s: cannot create the directory: %s", dir,
-                     strerror(errno));
-    return CATANA_EXIT_USAGE;
-  }
   const catana_section_design_summary *s = &u->sum;
   catana_cli_text t = {0};
   catana_cli_text_append(&t, "span,position_m,presag_mm,force_N,length_m,"
@@ -245,20 +237,10 @@ static int write_csv(const char *dir, const catana_cli_section *u) {
         catana_cli_format_number(e, d->length_m),
         catana_cli_format_number(f, d->unstretched_length_m), d->compressed);
   }
-  char path[4096];
-  snprintf(path, sizeof path, "%s/design.csv", dir);
-  int failed = t.failed;
-  int rc = failed ? -1 : catana_cli_prepare_file(path, &t, &file, message);
+  const char *name = "design.csv";
+  int st = catana_cli_write_files("design", dir, &name, &t, 1);
   catana_cli_text_free(&t);
-  if (rc != 0) {
-    catana_cli_error("design: --csv: %s", failed ? "out of memory" : message);
-    return CATANA_EXIT_USAGE;
-  }
-  if (catana_cli_commit_files(&file, 1, message) != 0) {
-    catana_cli_error("design: --csv: %s", message);
-    return CATANA_EXIT_USAGE;
-  }
-  return CATANA_EXIT_OK;
+  return st;
 }
 
 int catana_cli_design(int argc, char **argv) {

@@ -242,36 +242,23 @@ static void csv_text(const run *u, catana_cli_text *t) {
 
 static int write_csv(const char *dir, const run *runs, size_t n,
                      int is_default) {
-  char message[CATANA_ERROR_MESSAGE_SIZE];
-  catana_cli_pending_file files[CATANA_CLI_MAX_CASES];
-  memset(files, 0, sizeof files);
-  if (catana_cli_make_directory(dir) != 0) {
-    catana_cli_error("droppers: --csv %s: cannot create the directory: %s",
-                     dir, strerror(errno));
-    return CATANA_EXIT_USAGE;
-  }
+  char names[CATANA_CLI_MAX_CASES][32];
+  const char *name[CATANA_CLI_MAX_CASES];
+  catana_cli_text t[CATANA_CLI_MAX_CASES];
+  memset(t, 0, sizeof t);
   for (size_t i = 0; i < n; ++i) {
-    char path[4096];
     if (is_default)
-      snprintf(path, sizeof path, "%s/droppers_%s.csv", dir,
+      snprintf(names[i], sizeof names[i], "droppers_%s.csv",
                catana_case_steady_arm_name(runs[i].in.steady_arm.model));
     else
-      snprintf(path, sizeof path, "%s/droppers.csv", dir);
-    catana_cli_text t = {0};
-    csv_text(&runs[i], &t);
-    int rc = catana_cli_prepare_file(path, &t, &files[i], message);
-    catana_cli_text_free(&t);
-    if (rc != 0) {
-      catana_cli_discard_files(files, i);
-      catana_cli_error("droppers: --csv: %s", message);
-      return CATANA_EXIT_USAGE;
-    }
+      snprintf(names[i], sizeof names[i], "droppers.csv");
+    name[i] = names[i];
+    csv_text(&runs[i], &t[i]);
   }
-  if (catana_cli_commit_files(files, n, message) != 0) {
-    catana_cli_error("droppers: --csv: %s", message);
-    return CATANA_EXIT_USAGE;
-  }
-  return CATANA_EXIT_OK;
+  int st = catana_cli_write_files("droppers", dir, name, t, n);
+  for (size_t i = 0; i < n; ++i)
+    catana_cli_text_free(&t[i]);
+  return st;
 }
 
 /* ---- the command -------------------------------------------------------- */

@@ -101,6 +101,24 @@ ok a4 analyse --force-N 400 --span 3 --at-m 10
 grep -q 'point force 400 N at span 3, 10.000 m (x = 120.000 m)' "$tmp/a4.out" || fail "analyse text: point force line"
 grep -q 'slack droppers' "$tmp/a4.out" || fail "analyse text: slack count"
 
+# ---- the profile along the section and the CSV files -----------------------
+ok a5 analyse --force-N 400 --profile-step-m 0.25 --json --csv "$tmp/csv"
+[ "$(grep -c '"messenger_height_mm"' "$tmp/a5.out")" -eq $((90 + 11 + 2201)) ] ||
+  fail "analyse --profile-step-m 0.25: expected 2201 profile points"
+[ "$(wc -l <"$tmp/csv/profile.csv")" -eq 2202 ] || fail "profile.csv: expected 2201 rows"
+[ "$(wc -l <"$tmp/csv/analyse.csv")" -eq 91 ] || fail "analyse.csv: expected 90 rows"
+head -1 "$tmp/csv/profile.csv" | grep -qx 'x_m,span,contact_height_mm,messenger_height_mm' ||
+  fail "profile.csv header"
+# the profile passes through every dropper clamp (positions are multiples of 0.25 m)
+values a5 contact_height_mm | head -n 90 >"$tmp/h5"
+awk -F, 'NR > 1 { x = $1 - 55 * ($2 - 1); for (i = 0; i < 9; i++) if (x == 4.5 + 5.75 * i) print $3 }' \
+  "$tmp/csv/profile.csv" >"$tmp/p5"
+check a5 "profile = dropper heights" \
+  '{ d = $1 - $2; if (d < 0) d = -d; if (d > 1e-9) { print NR ": " $1 " vs " $2; exit } } END { if (NR == 90) print "ok"; else print NR " rows" }' \
+  "$tmp/h5" "$tmp/p5"
+expect 2 "option '--profile-step-m': '0' is not allowed" analyse --profile-step-m 0
+expect 2 "more than 1000000 profile points" analyse --profile-step-m 1e-4 --json
+
 # ---- bad loads and options ---------------------------------------------------
 bad() { printf '%s\n' "$2" >"$tmp/$1.json"; }
 bad l1 '{"forces": [{"span": 11, "position_m": 3, "force_N": 100}]}'
