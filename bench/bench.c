@@ -1,12 +1,16 @@
 /* catana-bench: time per call of the span solver on the seed benchmark span,
  * median of many runs.  Usage: catana-bench [--quick]
  * Prints a Markdown table for BENCHMARKS.md. */
-#define _POSIX_C_SOURCE 200809L
+#define _DEFAULT_SOURCE /* wait4; implies _POSIX_C_SOURCE 200809L */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
+#include <sys/types.h>
 #include <sys/utsname.h>
+#include <sys/wait.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <catana/catana.h>
 
@@ -147,6 +151,23 @@ static int run_section(void *arg) {
   return st;
 }
 
+/* Peak resident memory (KiB) of a child process that runs fn(arg) once
+ * (fn NULL: nothing, the baseline of the program itself); -1 on failure. */
+static long child_peak_kib(bench_fn fn, void *arg) {
+  fflush(stdout);
+  pid_t pid = fork();
+  if (pid < 0)
+    return -1;
+  if (pid == 0)
+    _exit(fn && fn(arg) ? 1 : 0);
+  int status = 0;
+  struct rusage ru;
+  if (wait4(pid, &status, 0, &ru) != pid || !WIFEXITED(status) ||
+      WEXITSTATUS(status) != 0)
+    return -1;
+  return ru.ru_maxrss;
+}
+
 int main(int argc, char **argv) {
   int quick = argc > 1 && strcmp(argv[1], "--quick") == 0;
   int samples = quick ? 5 : 21;
@@ -189,16 +210,27 @@ int main(int argc, char **argv) {
   section_arg_free(&one);
   section_arg_free(&ten);
   section_arg_free(&ten_e);
-  printf("\n| spans | design time | per span |\n|---|---|---|\n");
-  const size_t counts[4] = {1, 10, 30, 100};
-  for (int i = 0; i < 4; i++) {
-    section_arg sa;
-    if (section_arg_init(&sa, counts[i], 0))
+  printf("\n| spans | design | per span | design + elasticity over the "
+         "middle span | peak memory above the program's own |\n"
+         "|---|---|---|---|---|\n");
+  long base = child_peak_kib(NULL, NULL);
+  const size_t counts[5] = {1, 10, 30, 100, 1000};
+  for (int i = 0; i < 5; i++) {
+    section_arg sa, se;
+    if (section_arg_init(&sa, counts[i], 0) ||
+        section_arg_init(&se, counts[i], 1))
       return 1;
     double t = median_time_s(run_section, &sa, quick ? 3 : 9, target);
-    printf("| %zu | %.3f ms | %.1f us |\n", counts[i], t * 1e3,
-           t * 1e6 / (double)counts[i]);
+    double te = median_time_s(run_section, &se, 3, target);
+    long peak = child_peak_kib(run_section, &se);
+    printf("| %zu | %.3f ms | %.1f us | %.1f ms | ", counts[i], t * 1e3,
+           t * 1e6 / (double)counts[i], te * 1e3);
+    if (peak < 0 || base < 0)
+      printf("failed |\n");
+    else
+      printf("%.2f MiB |\n", (double)(peak - base) / 1024.0);
     section_arg_free(&sa);
+    section_arg_free(&se);
   }
   return 0;
 }
