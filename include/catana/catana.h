@@ -8,6 +8,7 @@
 #include <catana/section.h>
 #include <catana/span.h>
 #include <catana/status.h>
+#include <catana/thermal.h>
 #include <catana/version.h>
 
 #endif

@@ -1,0 +1,168 @@
+/* catana: temperature and tensioning of a tensioning section (issue 6;
+ * docs/thermal.md).
+ *
+ * One wire of a tensioning section, between its fixed point and its other
+ * end, over a temperature history:
+ *   FIXED      both ends fixed: the tension follows the change-of-state
+ *              equation over the ruling span l of the section,
+ *                w^2 l^2/24 (1/S^2 - 1/S0^2) = (S - S0)/EA + alpha (T - Tref),
+ *              a cubic in S with one positive root (bracketed, then a
+ *              safeguarded Newton iteration).  w is the weight per metre
+ *              that the wire carries in the sag term: the messenger carries
+ *              the whole catenary; the contact wire, held by the droppers,
+ *              has w = 0 (elastic and thermal strain alone: dS = -EA alpha dT).
+ *   TENSIONER  a balance weight with Coulomb friction at the far end: while
+ *              the wheel sticks the wire is fixed-terminated; the tension
+ *              stays inside [S0 - F, S0 + F] (F = friction_N, as the wire
+ *              feels it) and on leaving it the wheel turns, the tension stays
+ *              on the edge and the counterweight moves by ratio x the length
+ *              of wire let through.  A play (backlash) operator: the tension
+ *              depends on the temperature history.
+ *
+ * In both cases the state is the "free strain" e = alpha (T - Tref) + p / L,
+ * p the wire length let into the section by the tensioner (0 for FIXED), L
+ * the section length; S(e) solves the change-of-state equation with
+ * alpha (T - Tref) replaced by e, and e(S) is explicit.  The tensioner's
+ * band in e is [e(S0 + F), e(S0 - F)] and p follows by the play operator.
+ *
+ * SI units (N, m, K, degrees C for temperatures).  No allocation except the
+ * sag table (catana_thermal_sag_table_alloc / _free, which accepts NULL).
+ */
+#ifndef CATANA_THERMAL_H
+#define CATANA_THERMAL_H
+
+#include <stddef.h>
+
+#include <catana/section.h>
+#include <catana/status.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Seed Sec. 4.2, Fig. 9: the force difference between the contraction and
+ * expansion strokes of a tension wheel must stay within 50 kg (490.5 N). */
+#define CATANA_THERMAL_ACCEPTANCE_LIMIT_N 490.5
+
+typedef enum {
+  CATANA_TERMINATION_FIXED = 0,
+  CATANA_TERMINATION_TENSIONER = 1
+} catana_termination;
+
+typedef struct {
+  double tension_N;               /* S0 at the reference temperature, > 0 */
+  double axial_rigidity_N;        /* EA, > 0 */
+  double thermal_expansion_per_K; /* alpha, > 0 */
+  double weight_N_m;              /* w of the sag term, >= 0 */
+  catana_termination termination;
+  /* TENSIONER only: */
+  double ratio;                   /* counterweight travel / wire travel, > 0 */
+  double friction_N;              /* half-width of the band, 0 <= F < S0 */
+  double counterweight_height_m;  /* above its lower stop at Tref, finite */
+} catana_thermal_wire;
+
+typedef struct {
+  double reference_temperature_C; /* finite */
+  double section_length_m;        /* fixed point to the far end, > 0 */
+  double ruling_span_m;           /* > 0 */
+} catana_thermal_section;
+
+/* CATANA_OK, or CATANA_EINVAL naming the field (`name` prefixes it). */
+int catana_thermal_check(const catana_thermal_section *sec,
+                         const catana_thermal_wire *w, const char *name,
+                         catana_error *err);
+
+/* Ruling span sqrt(sum l^3 / sum l) of n > 0 spans (all > 0). */
+double catana_thermal_ruling_span(size_t n, const double *length_m);
+
+/* Free strain e at tension S (explicit; the inverse of the next one). */
+double catana_thermal_strain_at_tension(const catana_thermal_wire *w,
+                                        double ruling_span_m, double tension_N);
+
+/* Tension at free strain e: the positive root of the change-of-state cubic
+ * S^2 (S + A) = B.  CATANA_ERANGE when the wire would go slack (w = 0 and
+ * S0 - EA e <= 0), CATANA_ENOCONV if the iteration does not settle. */
+int catana_thermal_tension_at_strain(const catana_thermal_wire *w,
+                                     double ruling_span_m, double strain,
+                                     double *tension_N, catana_error *err);
+
+/* Fixed terminations: the tension at T from S0 at Tref. */
+int catana_thermal_fixed_tension(const catana_thermal_section *sec,
+                                 const catana_thermal_wire *w,
+                                 double temperature_C, double *tension_N,
+                                 catana_error *err);
+
+/* The daily sinusoid T(t) = (min + max)/2 - (max - min)/2 cos(2 pi t / hours)
+ * at steps + 1 points t = i hours / steps (coldest first) into time_h and
+ * temperature_C (each steps + 1 long).  hours > 0, steps >= 1, min <= max. */
+int catana_thermal_daily(double min_C, double max_C, double hours,
+                         size_t steps, double *time_h, double *temperature_C,
+                         catana_error *err);
+
+/* One wire over a temperature history; the caller owns the arrays (each
+ * `count` long; counterweight_height_m and slipping may be NULL, and are
+ * filled for a TENSIONER only).  The history starts at S0 with the wheel at
+ * rest in the middle of its band, the counterweight where the install
+ * table puts it for temperature_C[0]; fixed_tension_N is the tension with
+ * both ends fixed (installed at S0 at Tref) for comparison. */
+typedef struct {
+  double *tension_N;
+  double *fixed_tension_N;
+  double *counterweight_height_m;
+  int *slipping; /* 1 where the wheel turned on the way to this point */
+} catana_thermal_history;
+
+int catana_thermal_run(const catana_thermal_section *sec,
+                       const catana_thermal_wire *w, size_t count,
+                       const double *temperature_C,
+                       const catana_thermal_history *out, catana_error *err);
+
+/* Install table: at installation temperature T the tension to install
+ * (FIXED: the change-of-state tension; TENSIONER: S0) and, for a TENSIONER,
+ * the counterweight height above its lower stop that puts it at
+ * counterweight_height_m at Tref: h = h_ref - ratio alpha L (T - Tref)
+ * (0 for FIXED). */
+int catana_thermal_install(const catana_thermal_section *sec,
+                           const catana_thermal_wire *w, double temperature_C,
+                           double *tension_N, double *height_m,
+                           catana_error *err);
+
+/* Seed Fig. 9: 1 when 2 friction_N <= CATANA_THERMAL_ACCEPTANCE_LIMIT_N. */
+int catana_thermal_tensioner_passes(double friction_N);
+
+/* ---- Sag along the tension band --------------------------------------- */
+
+/* The mid-span contact-wire sag of one span of a designed section as a
+ * function of both wire tensions (dropper lengths fixed), interpolated on a
+ * tensor-product Chebyshev grid of nodes x nodes coupled solves
+ * (catana_section_analyse) over [contact_lo, contact_hi] x [messenger_lo,
+ * messenger_hi] (absolute tensions, N; a zero-width range takes one node).
+ * nodes: 2 ... 16. */
+typedef struct catana_thermal_sag_table catana_thermal_sag_table;
+
+int catana_thermal_sag_table_alloc(const catana_section_design *d,
+                                   size_t span, double contact_lo_N,
+                                   double contact_hi_N, double messenger_lo_N,
+                                   double messenger_hi_N, size_t nodes,
+                                   catana_thermal_sag_table **out,
+                                   catana_error *err);
+void catana_thermal_sag_table_free(catana_thermal_sag_table *t);
+/* Sag (m, positive down) at the tensions; NaN outside the table's range. */
+double catana_thermal_sag_table_eval(const catana_thermal_sag_table *t,
+                                     double contact_tension_N,
+                                     double messenger_tension_N);
+/* Coupled solves the table took, and of how many droppers went slack at
+ * some node (the interpolation is smooth only while none does). */
+size_t catana_thermal_sag_table_solves(const catana_thermal_sag_table *t);
+size_t catana_thermal_sag_table_slack(const catana_thermal_sag_table *t);
+
+/* The same sag by a full coupled solve (for comparison). */
+int catana_thermal_sag_full(const catana_section_design *d, size_t span,
+                            double contact_tension_N,
+                            double messenger_tension_N, double *sag_m,
+                            catana_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
