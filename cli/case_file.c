@@ -11,6 +11,9 @@
 
 #include <catana/modes.h>
 
+#include "case_reader.h"
+#include "case_thermal.h"
+
 #define PATH_SIZE 160
 #define VALUE_SIZE 64
 #define CATANA_CASE_MAX_SPANS 1000
@@ -301,10 +304,12 @@ static int number_key(const reader *r, const cJSON *obj, const char *parent,
 static const char *const top_keys[] = {
     "name",         "gravity_m_s2",   "span_length_m", "encumbrance_m",
     "contact_wire", "messenger_wire", "droppers",      "steady_arm",
-    "solver",       "spans",          "messenger_support", "messenger"};
+    "solver",       "spans",          "messenger_support", "messenger",
+    "thermal"};
 static const char *const wire_keys[] = {"mass_kg_m", "tension_N",
                                         "bending_stiffness_Nm2", "area_mm2",
-                                        "youngs_modulus_Pa"};
+                                        "youngs_modulus_Pa",
+                                        "thermal_expansion_per_K"};
 static const char *const dropper_keys[] = {
     "positions_m",        "presag_mm",     "midspan_presag_mm",
     "mass_kg_m",          "clamp_mass_contact_kg",
@@ -360,6 +365,10 @@ static int read_wire(const reader *r, const cJSON *root, const char *key,
     st = number_key(r, obj, key, "youngs_modulus_Pa", 0, 0, POSITIVE,
                     "Young's modulus in Pa", &w->youngs_modulus_Pa,
                     &w->has_youngs_modulus);
+  if (!st)
+    st = number_key(r, obj, key, "thermal_expansion_per_K", 0, 17e-6,
+                    POSITIVE, "coefficient of thermal expansion in 1/K",
+                    &w->thermal_expansion_per_K, NULL);
   return st;
 }
 
@@ -910,6 +919,10 @@ static int read_case(const reader *r, const cJSON *root, const char *fallback,
     st = read_messenger(r, root, c);
   if (!st)
     st = read_solver(r, root, c);
+  if (!st) {
+    catana_case_reader cr = {r->source, r->err};
+    st = catana_case_read_thermal(&cr, root, c);
+  }
   return st;
 }
 
@@ -1153,6 +1166,7 @@ void catana_case_free(catana_case *c) {
     if (c->spans[k].owns)
       free_span_arrays(&c->spans[k]);
   free(c->spans);
+  catana_case_thermal_free(c->thermal);
   free(c);
 }
 
@@ -1257,4 +1271,54 @@ void catana_case_section_free(catana_case_section *s) {
   free(s->supports);
   s->spans = NULL;
   s->supports = NULL;
+}
+
+/* ---- the readers of other blocks (case_reader.h) ------------------------ */
+
+int catana_case_reader_fail(const catana_case_reader *r, int status,
+                            const char *path, const char *fmt, ...) {
+  char text[CATANA_ERROR_MESSAGE_SIZE];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(text, sizeof text, fmt, ap);
+  va_end(ap);
+  reader rr = {r->source, r->err};
+  return fail(&rr, status, path, "%s", text);
+}
+
+int catana_case_reader_fail_type(const catana_case_reader *r, const char *path,
+                                 const cJSON *item, const char *expected) {
+  reader rr = {r->source, r->err};
+  return fail_type(&rr, path, item, expected);
+}
+
+int catana_case_reader_check_object(const catana_case_reader *r,
+                                    const cJSON *obj, const char *path,
+                                    const char *const *known, size_t count) {
+  reader rr = {r->source, r->err};
+  return check_object(&rr, obj, path, known, count);
+}
+
+int catana_case_reader_number(const catana_case_reader *r, const cJSON *obj,
+                              const char *parent, const char *key,
+                              int required, double fallback,
+                              catana_case_bound b, const char *what,
+                              double *out, int *given) {
+  reader rr = {r->source, r->err};
+  static const bound bounds[] = {ANY_FINITE, POSITIVE, NON_NEGATIVE};
+  return number_key(&rr, obj, parent, key, required, fallback, bounds[b], what,
+                    out, given);
+}
+
+int catana_case_reader_choice(const catana_case_reader *r, const cJSON *obj,
+                              const char *path, const char *key,
+                              const char *const *choices, size_t count,
+                              int required, size_t *index) {
+  reader rr = {r->source, r->err};
+  return choice_key(&rr, obj, path, key, choices, count, required, index);
+}
+
+void catana_case_reader_format_real(char *out, double v) { format_real(out, v); }
+void catana_case_reader_format_plain(char *out, double v) {
+  format_plain(out, v);
 }

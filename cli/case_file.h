@@ -32,6 +32,7 @@ typedef struct {
   double area_m2;           /* area_mm2 / 1e6; 0 when absent */
   int has_youngs_modulus;   /* youngs_modulus_Pa given */
   double youngs_modulus_Pa; /* 0 when absent */
+  double thermal_expansion_per_K; /* 1/K, default 17e-6 (copper alloys) */
 } catana_case_wire;
 
 typedef enum {
@@ -94,6 +95,8 @@ typedef struct {
   int messenger_continuous; /* messenger.continuous */
   int messenger_spring;     /* messenger_support.stiffness_N_m given */
   double messenger_stiffness_N_m;
+  struct catana_case_thermal *thermal; /* "thermal" block (issue 6; NULL:
+                                          none), case_thermal.h */
 } catana_case;
 
 /* Parse and validate a NUL-terminated JSON text; `source` names it in

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "case_thermal.h"
 #include "commands.h"
 #include "default_case.h"
 #include "section_run.h"
@@ -23,7 +24,10 @@ const catana_cli_command_text catana_cli_tension_text = {
     "one or both wires, the dropper lengths fixed (coupled model), beside\n"
     "the seed's dead-load model (each wire alone, the design dropper forces\n"
     "as fixed loads).  Without CASE.json: the seed span over 10 spans,\n"
-    "flexible steady arms, beside the seed's claim (Fig. 11).\n"
+    "flexible steady arms, beside the seed's claim (Fig. 11).  When the case\n"
+    "has a \"thermal\" block and neither --delta-N nor --wire is given, the\n"
+    "band comes from its tensioners: dT = friction_N on the wires with a\n"
+    "tensioner (the embedded default: 250 N on both, the seed's 500 N band).\n"
     "\n"
     "options:\n"
     "  --delta-N dT      tension change in N, > 0 and below the tension of\n"
@@ -53,13 +57,19 @@ static double band_mm(double minus, double plus) {
 }
 
 static void print_text(catana_cli_text *t, const catana_cli_section *u,
-                       const catana_tension_result *r, const char *wire) {
+                       const catana_tension_result *r, const char *wire,
+                       int from_tensioner) {
   catana_cli_text_printf(t, "%s\n", u->c->name);
   catana_cli_text_printf(t, "tension change %g N on %s wire%s: minus = T - "
                             "dT, plus = T + dT; mid-span sag in mm, positive "
                             "down\n\n",
                          r->delta_N, wire,
                          strcmp(wire, "both") == 0 ? "s" : "");
+  if (from_tensioner)
+    catana_cli_text_printf(t, "band from the tensioners (thermal block): "
+                              "friction %g N, T - %g ... T + %g N, a band of "
+                              "%g N\n\n",
+                           r->delta_N, r->delta_N, r->delta_N, 2.0 * r->delta_N);
   catana_cli_text_printf(t, "                 coupled model (droppers fixed)"
                             "              dead-load model (seed)\n");
   catana_cli_text_printf(t, "   span   nominal     minus      plus    change"
@@ -90,12 +100,22 @@ static void print_text(catana_cli_text *t, const catana_cli_section *u,
   /* The seed's Fig. 11 compares T with T - 500 N: a band of dT, not 2 dT. */
   double coupled_low = (r->minus_sag_m[m] - r->nominal_sag_m[m]) * 1e3;
   double dead_low = (r->deadload_minus_sag_m[m] - r->nominal_sag_m[m]) * 1e3;
-  catana_cli_text_printf(t, "span %zu, sag change from T to T - dT (the seed's "
-                            "scenario, a band of dT):\n",
-                         m + 1);
+  catana_cli_text_printf(t, "span %zu, sag change from T to T - dT (%s):\n",
+                         m + 1,
+                         from_tensioner ? "half the band"
+                                        : "the seed's scenario, a band of dT");
   catana_cli_text_printf(t, "  coupled model    %8.2f mm\n", coupled_low);
   catana_cli_text_printf(t, "  dead-load model  %8.2f mm\n", dead_low);
-  if (u->is_default)
+  if (u->is_default && from_tensioner && fabs(nominal) > 1e-9)
+    catana_cli_text_printf(
+        t, "over the tensioners' band of %g N (T - dT to T + dT):\n"
+           "  coupled model    %8.2f mm (%.1f %%)\n"
+           "  seed claim       %8.2f mm (%.0f %%) for a %.0f N band (seed "
+           "Fig. 11)\n",
+        2.0 * r->delta_N, coupled, 100.0 * coupled / nominal,
+        CATANA_SEED_TENSION_SAG_CHANGE_MM,
+        CATANA_SEED_TENSION_SAG_CHANGE_PERCENT, CATANA_SEED_TENSION_BAND_N);
+  else if (u->is_default)
     catana_cli_text_printf(
         t, "  seed claim       %8.2f mm (%.0f %%) for a %.0f N band (seed "
            "Fig. 11)\n",
@@ -106,7 +126,7 @@ static void print_text(catana_cli_text *t, const catana_cli_section *u,
 
 static cJSON *result_json(const catana_cli_section *u,
                           const catana_tension_result *r, const char *wire,
-                          int *ok) {
+                          int from_tensioner, int *ok) {
   cJSON *o = cJSON_CreateObject();
   if (!o) {
     *ok = 0;
@@ -115,6 +135,7 @@ static cJSON *result_json(const catana_cli_section *u,
   catana_cli_json_string(o, "case", u->c->name, ok);
   catana_cli_json_number(o, "delta_N", r->delta_N, ok);
   catana_cli_json_string(o, "wire", wire, ok);
+  catana_cli_json_bool(o, "band_from_tensioner", from_tensioner, ok);
   cJSON *spans = catana_cli_json_add(o, "spans", cJSON_CreateArray(), ok);
   for (size_t k = 0; spans && k < r->span_count; ++k) {
     cJSON *s = catana_cli_json_add(spans, NULL, cJSON_CreateObject(), ok);
@@ -150,6 +171,35 @@ static cJSON *result_json(const catana_cli_section *u,
   return o;
 }
 
+/* The band of the case's tensioners (issue 6): dT = friction_N on the wires
+ * with a tensioner; none: the defaults stay.  Unequal frictions on both
+ * wires cannot be one dT: a usage error. */
+static int band_from_tensioners(const catana_cli_command_text *text,
+                                const catana_case *c, double *delta, int *wire,
+                                int *from) {
+  const catana_case_termination *ct = &c->thermal->contact_wire;
+  const catana_case_termination *mt = &c->thermal->messenger_wire;
+  int on_c = ct->termination == CATANA_TERMINATION_TENSIONER;
+  int on_m = mt->termination == CATANA_TERMINATION_TENSIONER;
+  if (!on_c && !on_m)
+    return 0;
+  if (on_c && on_m && ct->friction_N != mt->friction_N)
+    return catana_cli_usage_error(
+        text, "%s: the tensioners' friction differs (contact wire %g N, "
+              "messenger %g N); one band cannot be taken from both: give "
+              "--delta-N and --wire",
+        c->source, ct->friction_N, mt->friction_N);
+  *delta = on_c ? ct->friction_N : mt->friction_N;
+  *wire = on_c && on_m ? 2 : (on_c ? 0 : 1);
+  if (!(*delta > 0.0))
+    return catana_cli_usage_error(
+        text, "%s: the tensioners have no friction (friction_N 0): the "
+              "tension does not wander; give --delta-N for a band",
+        c->source);
+  *from = 1;
+  return 0;
+}
+
 int catana_cli_tension(int argc, char **argv) {
   const catana_cli_command_text *text = &catana_cli_tension_text;
   catana_cli_option opts[] = {{"--delta-N", "dT", 0, NULL},
@@ -173,6 +223,9 @@ int catana_cli_tension(int argc, char **argv) {
   }
   catana_cli_section u;
   st = catana_cli_section_load("tension", path, &u);
+  int from_tensioner = 0;
+  if (!st && !opts[0].given && !opts[1].given && u.c->thermal)
+    st = band_from_tensioners(text, u.c, &delta, &wire, &from_tensioner);
   if (!st) {
     const struct {
       int on;
@@ -208,12 +261,12 @@ int catana_cli_tension(int argc, char **argv) {
   if (!st) {
     int ok = 1;
     if (opts[2].given) {
-      cJSON *doc = result_json(&u, r, wire_names[wire], &ok);
+      cJSON *doc = result_json(&u, r, wire_names[wire], from_tensioner, &ok);
       if (doc)
         catana_cli_json_print(doc, &out, &ok);
       cJSON_Delete(doc);
     } else {
-      print_text(&out, &u, r, wire_names[wire]);
+      print_text(&out, &u, r, wire_names[wire], from_tensioner);
     }
     if (!ok || out.failed) {
       catana_cli_error("tension: out of memory while formatting the output");

@@ -28,6 +28,9 @@ static const char help[] =
     "                dropper forces, installed and unstretched lengths\n"
     "  elasticity    static elasticity along a span of a section\n"
     "  tension       mid-span sag at T - dT and T + dT, coupled and dead-load\n"
+    "  thermal       tensions, counterweight and sag over a temperature history\n"
+    "  install-table counterweight heights and tensions by installation\n"
+    "                temperature\n"
     "  help [COMMAND]\n"
     "\n"
     "Without CASE.json a command runs the seed benchmark (the paper's 55 m\n"
@@ -51,6 +54,8 @@ static const command commands[] = {
     {"design", catana_cli_design, &catana_cli_design_text},
     {"elasticity", catana_cli_elasticity, &catana_cli_elasticity_text},
     {"tension", catana_cli_tension, &catana_cli_tension_text},
+    {"thermal", catana_cli_thermal, &catana_cli_thermal_text},
+    {"install-table", catana_cli_install_table, &catana_cli_install_table_text},
 };
 #define COMMAND_COUNT (sizeof commands / sizeof commands[0])
 
