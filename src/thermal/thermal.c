@@ -96,6 +96,10 @@ int catana_thermal_tension_at_strain(const catana_thermal_wire *w,
                                      double ruling_span_m, double strain,
                                      double *tension_N, catana_error *err) {
   double ea = w->axial_rigidity_N, s0 = w->tension_N;
+  if (strain == 0.0) { /* the reference state itself, without rounding */
+    *tension_N = s0;
+    return CATANA_OK;
+  }
   double b = cubic_b(w, ruling_span_m);
   double a = ea * strain + b / (s0 * s0) - s0;
   if (!isfinite(a) || !isfinite(b))
