@@ -2,6 +2,7 @@
  * median of many runs.  Usage: catana-bench [--quick]
  * Prints a Markdown table for BENCHMARKS.md. */
 #define _POSIX_C_SOURCE 200809L
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -147,6 +148,141 @@ static int run_section(void *arg) {
   return st;
 }
 
+/* ---- thermal (issue 6): a year of hourly temperatures ------------------- */
+
+#define YEAR_HOURS 8760
+
+typedef struct {
+  catana_section_design *d;
+  catana_thermal_section sec;
+  catana_thermal_wire w[2];
+  double temp_C[YEAR_HOURS + 1];
+  double s[2][YEAR_HOURS + 1], sf[2][YEAR_HOURS + 1], h[2][YEAR_HOURS + 1];
+  double sag_m[YEAR_HOURS + 1];
+  size_t span;
+  int full; /* 1: a full coupled solve per hour instead of the table */
+} year_arg;
+
+static int run_year(void *arg) {
+  year_arg *a = arg;
+  size_t n = YEAR_HOURS + 1;
+  double lo[2], hi[2];
+  for (int i = 0; i < 2; ++i) {
+    catana_thermal_history out = {a->s[i], a->sf[i], a->h[i], NULL};
+    int st = catana_thermal_run(&a->sec, &a->w[i], n, a->temp_C, &out, NULL);
+    if (st)
+      return st;
+    lo[i] = hi[i] = a->s[i][0];
+    for (size_t k = 1; k < n; ++k) {
+      lo[i] = a->s[i][k] < lo[i] ? a->s[i][k] : lo[i];
+      hi[i] = a->s[i][k] > hi[i] ? a->s[i][k] : hi[i];
+    }
+  }
+  if (a->full) {
+    for (size_t k = 0; k < n; ++k) {
+      int st = catana_thermal_sag_full(a->d, a->span, a->s[0][k], a->s[1][k],
+                                       &a->sag_m[k], NULL);
+      if (st)
+        return st;
+    }
+    return 0;
+  }
+  catana_thermal_sag_table *t = NULL;
+  int st = catana_thermal_sag_table_alloc(a->d, a->span, lo[0], hi[0], lo[1],
+                                          hi[1], 5, &t, NULL);
+  if (st)
+    return st;
+  for (size_t k = 0; k < n; ++k)
+    a->sag_m[k] = catana_thermal_sag_table_eval(t, a->s[0][k], a->s[1][k]);
+  catana_thermal_sag_table_free(t);
+  return 0;
+}
+
+/* The seed's 10-span section (flexible steady arms of 2000 N/m) with the
+ * default case's thermal block (cli/default_case.c): both wires on
+ * tensioners of 250 N friction, ratio 3, 750 m from the fixed point; or
+ * the messenger fixed.  The year: T = 10 - 15 cos(2 pi h / 8760)
+ * - 5 cos(2 pi h / 24) C, -10 ... 30 C, from the coldest hour. */
+static int year_arg_init(year_arg *a, catana_section_design *d,
+                         int messenger_fixed, int full) {
+  memset(a, 0, sizeof *a);
+  a->d = d;
+  a->span = 4;
+  a->full = full;
+  a->sec.reference_temperature_C = 10.0;
+  a->sec.section_length_m = 750.0;
+  a->sec.ruling_span_m = 55.0;
+  catana_section_design_summary sum;
+  catana_section_design_get(d, &sum);
+  const double ea[2] = {150e-6 * 1.0e11, 120e-6 * 0.97e11};
+  const double s0[2] = {22000.0, 16000.0};
+  for (int i = 0; i < 2; ++i) {
+    catana_thermal_wire *w = &a->w[i];
+    w->tension_N = s0[i];
+    w->axial_rigidity_N = ea[i];
+    w->thermal_expansion_per_K = 17e-6;
+    w->weight_N_m = i ? sum.total_weight_N / 550.0 : 0.0;
+    w->termination = (i && messenger_fixed) ? CATANA_TERMINATION_FIXED
+                                            : CATANA_TERMINATION_TENSIONER;
+    w->ratio = 3.0;
+    w->friction_N = 250.0;
+    w->counterweight_height_m = 1.8;
+  }
+  const double pi = 3.14159265358979323846;
+  for (size_t k = 0; k <= YEAR_HOURS; ++k) {
+    double h = (double)k;
+    a->temp_C[k] = 10.0 - 15.0 * cos(2.0 * pi * h / YEAR_HOURS) -
+                   5.0 * cos(2.0 * pi * h / 24.0);
+  }
+  return 0;
+}
+
+/* Largest |table - full solve| over every 73rd hour (121 hours), mm. */
+static double year_table_error_mm(year_arg *a) {
+  if (run_year(a))
+    return -1.0;
+  double worst = 0.0;
+  for (size_t k = 0; k <= YEAR_HOURS; k += 73) {
+    double full;
+    if (catana_thermal_sag_full(a->d, a->span, a->s[0][k], a->s[1][k], &full,
+                                NULL))
+      return -1.0;
+    double e = fabs(full - a->sag_m[k]) * 1e3;
+    worst = e > worst ? e : worst;
+  }
+  return worst;
+}
+
+static void thermal_rows(int quick, int samples, double target) {
+  section_arg ten;
+  if (section_arg_init(&ten, 10, 0))
+    return;
+  catana_section_design *d = NULL;
+  if (catana_section_design_solve(&ten.section, &d, NULL)) {
+    section_arg_free(&ten);
+    return;
+  }
+  static year_arg both, fixed, both_full;
+  year_arg_init(&both, d, 0, 0);
+  year_arg_init(&fixed, d, 1, 0);
+  year_arg_init(&both_full, d, 0, 1);
+  printf("\n| thermal: a year of hourly temperatures (8761 points), per call | "
+         "median |\n|---|---|\n");
+  row("both wires on tensioners (250 N): play operator + 5 x 5 sag table + "
+      "8761 table look-ups",
+      run_year, &both, samples, target);
+  row("contact wire on a tensioner, messenger fixed (a cubic per hour) + sag "
+      "table",
+      run_year, &fixed, samples, target);
+  row("both on tensioners, a full coupled solve per hour instead of the table",
+      run_year, &both_full, quick ? 1 : 3, target);
+  printf("\nsag table against full solves every 73rd hour: both on "
+         "tensioners %.2g mm, messenger fixed %.2g mm (largest |difference|)\n",
+         year_table_error_mm(&both), year_table_error_mm(&fixed));
+  catana_section_design_free(d);
+  section_arg_free(&ten);
+}
+
 int main(int argc, char **argv) {
   int quick = argc > 1 && strcmp(argv[1], "--quick") == 0;
   int samples = quick ? 5 : 21;
@@ -200,5 +336,6 @@ int main(int argc, char **argv) {
            t * 1e6 / (double)counts[i]);
     section_arg_free(&sa);
   }
+  thermal_rows(quick, samples, target);
   return 0;
 }
