@@ -150,6 +150,10 @@ alpha|contact_wire.thermal_expansion_per_K: -1e-05 is not allowed; expected a nu
 area|contact_wire.area_mm2: missing; required with a "thermal" block
 nohours|thermal.temperature.hours: 0.0 is not allowed
 LIST
+# at 99 C a contact wire with both ends fixed would go slack (its comparison
+# tension cannot be computed): refused with the point, not printed
+printf 'time_h,temperature_C\n0,10\n1,99\n' >"$tmp/hot99.csv"
+expect 2 "contact wire: point 1 (99 C), both ends fixed: change-of-state: the wire would go slack" thermal --temperature "$tmp/hot99.csv"
 # the bad block is refused by every command that reads the case
 expect 2 "$tmp/wide.json: thermal.contact_wire.friction_N" design "$tmp/wide.json"
 expect 2 "$tmp/ratio.json: thermal.contact_wire.ratio" tension "$tmp/ratio.json"

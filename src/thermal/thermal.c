@@ -3,6 +3,7 @@
 #include <catana/thermal.h>
 
 #include <math.h>
+#include <string.h>
 
 #include "core/error.h"
 
@@ -194,6 +195,18 @@ int catana_thermal_daily(double min_C, double max_C, double hours,
   return CATANA_OK;
 }
 
+/* Prefix err's message with the point of the history. */
+static int at_point(catana_error *err, int status, size_t i, double t_c,
+                    const char *what) {
+  if (!err)
+    return status;
+  char inner[CATANA_ERROR_MESSAGE_SIZE];
+  memcpy(inner, err->message, sizeof inner);
+  inner[400] = '\0';
+  return catana_fail(err, status, "point %zu (%g C), %s: %s", i, t_c, what,
+                     inner);
+}
+
 int catana_thermal_run(const catana_thermal_section *sec,
                        const catana_thermal_wire *w, size_t count,
                        const double *temperature_C,
@@ -224,7 +237,7 @@ int catana_thermal_run(const catana_thermal_section *sec,
     st = catana_thermal_tension_at_strain(w, l, u, &out->fixed_tension_N[i],
                                           err);
     if (st)
-      return st;
+      return at_point(err, st, i, temperature_C[i], "both ends fixed");
     if (!tensioner) {
       out->tension_N[i] = out->fixed_tension_N[i];
       continue;
@@ -245,7 +258,7 @@ int catana_thermal_run(const catana_thermal_section *sec,
     } else {
       st = catana_thermal_tension_at_strain(w, l, u + z, &s, err);
       if (st)
-        return st;
+        return at_point(err, st, i, temperature_C[i], "tensioner sticking");
     }
     out->tension_N[i] = s;
     if (out->counterweight_height_m)
