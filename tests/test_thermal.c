@@ -158,6 +158,41 @@ static void messenger_tensioner_should_stick_over_the_sag_corrected_band(
   assert_true(fabs(20.0 - t[first] - stick) <= 2e-3 + 1e-3 * stick);
 }
 
+/* The messenger on a tensioner, 10 -> 35 -> -5 -> 10 C: the travel between
+ * the slipping extremes is ratio L (alpha dT - (e(S0 - F) - e(S0 + F))),
+ * e(S) = k/S^2 - k/S0^2 - (S - S0)/EA, k = w^2 l^2 / 24, by hand. */
+static void messenger_travel_should_include_the_sag_term(void **state) {
+  (void)state;
+  catana_thermal_wire w = messenger();
+  w.termination = CATANA_TERMINATION_TENSIONER;
+  w.ratio = 2.5;
+  w.friction_N = 312.5;
+  w.counterweight_height_m = 2.0;
+  enum { N = 181 };
+  double t[N], s[N], sf[N], h[N];
+  for (size_t i = 0; i < N; ++i)
+    t[i] = i <= 50 ? 10.0 + 0.5 * (double)i
+                   : (i <= 130 ? 35.0 - 0.5 * (double)(i - 50)
+                               : -5.0 + 0.5 * (double)(i - 130));
+  catana_thermal_history out = {s, sf, h, NULL};
+  assert_int_equal(catana_thermal_run(&section, &w, N, t, &out, NULL),
+                   CATANA_OK);
+  double lo = h[0], hi = h[0];
+  for (size_t i = 0; i < N; ++i) {
+    lo = fmin(lo, h[i]);
+    hi = fmax(hi, h[i]);
+  }
+  double l = section.ruling_span_m, s0 = w.tension_N, f = w.friction_N;
+  double k = w.weight_N_m * w.weight_N_m * l * l / 24.0;
+  double band = k / ((s0 - f) * (s0 - f)) - k / ((s0 + f) * (s0 + f)) +
+                2.0 * f / w.axial_rigidity_N;
+  double travel = w.ratio * section.section_length_m *
+                  (w.thermal_expansion_per_K * 40.0 - band);
+  assert_close(hi - lo, travel, 1e-10, 1e-3);
+  assert_close(s[50], s0 - f, 1e-15, s0);
+  assert_close(s[130], s0 + f, 1e-15, s0);
+}
+
 /* ---- change of state ---------------------------------------------------- */
 
 static void change_of_state_should_have_the_closed_form_slope(void **state) {
@@ -360,6 +395,21 @@ static void sag_table_should_match_full_coupled_solves(void **state) {
       assert_true(fabs(est - full) <= 1e-6);
     }
   assert_true(isnan(catana_thermal_sag_table_eval(t, 22300.0, 16000.0)));
+  catana_thermal_sag_table_free(t);
+  /* a fixed messenger's range over a day, -5 ... 35 C (5.3 kN; the sag moves
+   * by 100 mm): the table stays within 0.01 mm of full solves */
+  assert_int_equal(catana_thermal_sag_table_alloc(d, 4, 21750.0, 22250.0,
+                                                  12909.1, 18186.0, 5, &t,
+                                                  NULL),
+                   CATANA_OK);
+  const double qm[] = {12950.0, 13800.0, 15100.0, 16900.0, 18150.0};
+  for (size_t i = 0; i < 5; ++i) {
+    double full, c = pc[i % 4];
+    assert_int_equal(catana_thermal_sag_full(d, 4, c, qm[i], &full, NULL),
+                     CATANA_OK);
+    assert_true(fabs(catana_thermal_sag_table_eval(t, c, qm[i]) - full) <=
+                1e-5);
+  }
   catana_thermal_sag_table *bad = NULL;
   assert_int_equal(catana_thermal_sag_table_alloc(d, 10, 21750.0, 22250.0,
                                                   15750.0, 16250.0, 5, &bad,
@@ -376,6 +426,7 @@ int main(void) {
       cmocka_unit_test(counterweight_travel_should_match_the_closed_form),
       cmocka_unit_test(
           messenger_tensioner_should_stick_over_the_sag_corrected_band),
+      cmocka_unit_test(messenger_travel_should_include_the_sag_term),
       cmocka_unit_test(change_of_state_should_have_the_closed_form_slope),
       cmocka_unit_test(
           change_of_state_should_balance_the_lengths_for_large_changes),
