@@ -30,6 +30,9 @@ static const char help[] =
     "  tension       mid-span sag at T - dT and T + dT, coupled and dead-load\n"
     "  analyse       equilibrium with the dropper lengths fixed under changed\n"
     "                tensions, point forces and support heights\n"
+    "  thermal       tensions, counterweight and sag over a temperature history\n"
+    "  install-table counterweight heights and tensions by installation\n"
+    "                temperature\n"
     "  help [COMMAND]\n"
     "\n"
     "Without CASE.json a command runs the seed benchmark (the paper's 55 m\n"
@@ -54,6 +57,8 @@ static const command commands[] = {
     {"elasticity", catana_cli_elasticity, &catana_cli_elasticity_text},
     {"tension", catana_cli_tension, &catana_cli_tension_text},
     {"analyse", catana_cli_analyse, &catana_cli_analyse_text},
+    {"thermal", catana_cli_thermal, &catana_cli_thermal_text},
+    {"install-table", catana_cli_install_table, &catana_cli_install_table_text},
 };
 #define COMMAND_COUNT (sizeof commands / sizeof commands[0])
 

@@ -15,6 +15,7 @@
 #include <catana/section.h>
 #include <catana/span.h>
 #include <catana/status.h>
+#include <catana/thermal.h>
 #include <catana/version.h>
 
 #endif
