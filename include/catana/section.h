@@ -162,6 +162,11 @@ typedef struct {
   const double *contact_height_change_m;   /* NULL or span_count + 1: steady
                                               arm (rigid height or spring base) */
   const double *messenger_height_change_m; /* NULL or span_count + 1 */
+  /* NULL or one per dropper (span by span): added to the unstretched
+   * length of the design (m, + = longer); an as-installed cut error or a
+   * crew's adjustment (issue 7).  The dropper's weight and k_d stay the
+   * design's. */
+  const double *dropper_length_change_m;
 } catana_section_load;
 
 typedef struct catana_section_state catana_section_state;
@@ -259,6 +264,105 @@ int catana_section_tension_sensitivity(const catana_section_design *d,
                                        catana_tension_result **out,
                                        catana_error *err);
 void catana_tension_result_free(catana_tension_result *r);
+
+/* ---- Dropper-length sensitivity, adjustment, tolerance (issue 7) ------ */
+/* docs/maintenance.md.  Heights are observed at the rows "droppers, then
+ * mid-spans": row i < dropper_count is dropper i (span by span), row
+ * dropper_count + k the mid-span (x = l/2) of span k. */
+
+typedef struct {
+  size_t dropper_count, span_count;
+  size_t height_count; /* dropper_count + span_count */
+  /* height_count x dropper_count, row-major: d y_c(row i) / d L0_j, the
+   * contact-wire height's change per metre of unstretched length (m/m),
+   * for the working set of the state (its slack droppers give 0 columns) */
+  double *dydL;
+  double *height_m; /* contact-wire height of the state at each row */
+  int *slack;       /* per dropper: slack in the state */
+  size_t slack_count;
+} catana_length_sensitivity;
+
+/* The state under `load` (NULL: the design state), then one back-
+ * substitution per dropper with the factor of its working set (exact for
+ * the linear model, no finite differences). */
+int catana_section_length_sensitivity(const catana_section_design *d,
+                                      const catana_section_load *load,
+                                      catana_length_sensitivity **out,
+                                      catana_error *err);
+void catana_length_sensitivity_free(catana_length_sensitivity *s);
+
+typedef struct {
+  size_t count;
+  const size_t *dropper;   /* global dropper index (0-based, span by span) */
+  const double *height_m;  /* measured contact-wire height, y up, m */
+} catana_survey;
+
+typedef struct {
+  double min_change_m;  /* changes below this are dropped (second pass); 0: keep all */
+  double rcond;         /* singular values below rcond x the largest count
+                           as zero; 0: 1e-9 */
+  double outlier_error_m; /* an estimated length error beyond this is
+                             flagged as an outlier; 0: 0.05 m */
+} catana_adjust_options;
+
+typedef struct {
+  size_t dropper_count, span_count, height_count, measured_count;
+  int complete;          /* every dropper measured and determined */
+  int minimum_norm;      /* 1: the survey does not determine every length;
+                            error_m is the minimum-norm least-squares answer */
+  double *error_m;       /* estimated as-installed length error, per dropper
+                            (unstretched length - design), m */
+  double *resolution;    /* diagonal of the resolution matrix: 1 determined */
+  int *undetermined;     /* resolution < 0.99, or slack as installed */
+  size_t undetermined_count;
+  int *outlier;          /* |error_m| > outlier_error_m */
+  size_t outlier_count;
+  double *fit_residual_m; /* per survey row: measured - model at the estimate */
+  double fit_residual_rms_m, fit_residual_max_m;
+  double condition_number; /* of the survey's sensitivity (used rank) */
+  size_t rank;
+  double *change_m;      /* per dropper: + = lengthen; 0 where none */
+  size_t change_count;
+  double *new_length_m;  /* unstretched length after the change */
+  double *target_height_m;    /* height_count: the design state */
+  double *installed_height_m; /* height_count: the model at the estimate */
+  double *predicted_height_m; /* height_count: after the changes */
+  double predicted_max_deviation_m; /* over every row */
+  double installed_max_deviation_m;
+  size_t iterations; /* Gauss-Newton steps of the estimate */
+} catana_adjust_result;
+
+int catana_section_adjust(const catana_section_design *d,
+                          const catana_survey *survey,
+                          const catana_adjust_options *opt,
+                          catana_adjust_result **out, catana_error *err);
+void catana_adjust_result_free(catana_adjust_result *r);
+
+typedef struct {
+  double length_sd_m;  /* > 0: standard deviation of the cut-length error */
+  size_t samples;      /* >= 2 */
+  unsigned long seed;
+  size_t threads;      /* 0: every online core */
+} catana_tolerance_options;
+
+typedef struct {
+  size_t dropper_count, span_count, height_count, samples, threads;
+  /* per row, deviation of the contact wire from the design state, m */
+  double *p5_m, *p50_m, *p95_m, *max_abs_m; /* Monte Carlo */
+  double *linear_sd_m;      /* sd x |row of dydL| (the linear model) */
+  double *linear_p5_m, *linear_p95_m; /* -/+ 1.6449 linear_sd_m (p50: 0) */
+  double *linear_max_abs_m; /* median of the largest |deviation| of
+                               `samples` linear samples */
+  size_t slack_samples;     /* samples with a slack dropper */
+} catana_tolerance_result;
+
+/* Monte Carlo over independent normal cut-length errors.  Sample i draws
+ * its errors from its own GSL generator (taus2) seeded from (seed, i), so
+ * the result does not depend on the number of threads. */
+int catana_section_tolerance(const catana_section_design *d,
+                             const catana_tolerance_options *opt,
+                             catana_tolerance_result **out, catana_error *err);
+void catana_tolerance_result_free(catana_tolerance_result *r);
 
 #ifdef __cplusplus
 }

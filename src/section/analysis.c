@@ -57,7 +57,7 @@ static void configure(sec_an *a) {
     if (a->W[j] && dropper_k(a, j) == 0.0) {
       size_t node = m->dropper_node[j];
       sys->tie[DOF(node, DOF_MY)] = (long)DOF(node, DOF_CY);
-      sys->off[DOF(node, DOF_MY)] = d->droppers[j].unstretched_length_m;
+      sys->off[DOF(node, DOF_MY)] = a->L0[j];
     }
 }
 
@@ -97,7 +97,7 @@ static void assemble(sec_an *a, int matrix) {
     size_t c = DOF(node, DOF_CY), y = DOF(node, DOF_MY);
     sec_sys_add_f(sys, c, -cc);
     sec_sys_add_f(sys, y, -(cm + d->dropper_weight_N[j]));
-    double k = dropper_k(a, j), L0 = d->droppers[j].unstretched_length_m;
+    double k = dropper_k(a, j), L0 = a->L0[j];
     if (!a->W[j] || k == 0.0)
       continue;
     sec_sys_add_K(sys, c, c, k, matrix);
@@ -170,8 +170,7 @@ static int eqp(sec_an *a, catana_error *err) {
   sec_sys_expand(&a->sys, a->u, a->vs);
   for (size_t j = 0; j < a->mesh.dropper_count; j++) {
     size_t node = a->mesh.dropper_node[j];
-    double e = a->vs[DOF(node, DOF_MY)] - a->vs[DOF(node, DOF_CY)] -
-               a->d->droppers[j].unstretched_length_m;
+    double e = a->vs[DOF(node, DOF_MY)] - a->vs[DOF(node, DOF_CY)] - a->L0[j];
     a->ss[j] = a->W[j] && dropper_k(a, j) > 0.0 ? e : 0.0;
   }
   a->iterations++;
@@ -180,7 +179,7 @@ static int eqp(sec_an *a, catana_error *err) {
 
 static double gap(const sec_an *a, const double *v, const double *s, size_t j) {
   size_t node = a->mesh.dropper_node[j];
-  return s[j] + a->d->droppers[j].unstretched_length_m -
+  return s[j] + a->L0[j] -
          (v[DOF(node, DOF_MY)] - v[DOF(node, DOF_CY)]);
 }
 
@@ -267,6 +266,36 @@ int sec_an_unit_response(sec_an *a, size_t p, double *uplift, catana_error *err)
   return CATANA_OK;
 }
 
+int sec_an_length_response(sec_an *a, size_t j, catana_error *err) {
+  int st = prepare(a, err);
+  if (st)
+    return st;
+  sec_sys *sys = &a->sys;
+  memset(sys->rhs, 0, sys->nfree * sizeof *sys->rhs);
+  size_t node = a->mesh.dropper_node[j];
+  size_t c = DOF(node, DOF_CY), y = DOF(node, DOF_MY);
+  double k = dropper_k(a, j);
+  if (a->W[j] && k > 0.0) { /* the spring's load k L0 on both clamps */
+    sec_sys_add_f(sys, c, -k);
+    sec_sys_add_f(sys, y, k);
+  } else if (a->W[j]) {
+    /* the tie y = c + L0 moves the messenger's own DOF: every stiffness
+     * term in its column sends -K[.][y] to the right-hand side (as
+     * sec_sys_add_K does with the offset).  Only the messenger elements on
+     * either side touch it: droppers are never at a support node. */
+    for (size_t e = node - 1; e <= node && e < a->mw.element_count; e++) {
+      size_t dofs[4];
+      sec_wire_dofs(1, e, dofs);
+      for (int q = 0; q < 4; q++)
+        if (dofs[q] == y)
+          for (int i = 0; i < 4; i++)
+            sec_sys_add_f(sys, dofs[i], -a->mw.K[16 * e + 4 * (size_t)i + (size_t)q]);
+    }
+  }
+  sec_sys_solve(sys, a->u);
+  return CATANA_OK;
+}
+
 void sec_an_free(sec_an *a) {
   if (!a)
     return;
@@ -285,6 +314,7 @@ void sec_an_free(sec_an *a) {
   free(a->ss);
   free(a->T);
   free(a->W);
+  free(a->L0);
   for (int i = 0; i < SEC_CACHE; i++) {
     free(a->cache[i].W);
     free(a->cache[i].ab);
@@ -328,7 +358,8 @@ int sec_an_init(sec_an *a, const catana_section_design *d, const double *extra,
   a->ss = calloc(nd + 1, sizeof(double));
   a->T = calloc(nd + 1, sizeof(double));
   a->W = calloc(nd + 1, 1);
-  if (!a->node_force || !a->dc || !a->dm || !a->v || !a->vs || !a->u || !a->R ||
+  a->L0 = malloc((nd + 1) * sizeof(double));
+  if (!a->L0 || !a->node_force || !a->dc || !a->dm || !a->v || !a->vs || !a->u || !a->R ||
       !a->s || !a->ss || !a->T || !a->W || sec_sys_alloc(&a->sys, ndof)) {
     sec_an_free(a);
     return catana_fail(err, CATANA_ENOMEM, "out of memory for %zu unknowns", ndof);
@@ -337,5 +368,7 @@ int sec_an_init(sec_an *a, const catana_section_design *d, const double *extra,
     a->dc[i] = dc ? dc[i] : 0.0;
     a->dm[i] = dm ? dm[i] : 0.0;
   }
+  for (size_t j = 0; j < nd; j++)
+    a->L0[j] = d->droppers[j].unstretched_length_m;
   return CATANA_OK;
 }

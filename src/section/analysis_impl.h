@@ -24,6 +24,8 @@ typedef struct {
   double *v, *vs, *u, *R; /* DOF vectors */
   double *s, *ss, *T;  /* per dropper: stretch, at the EQP, force */
   unsigned char *W;    /* 1: taut (in the working set) */
+  double *L0;          /* per dropper: unstretched length of this analysis
+                          (the design's, plus any length change) */
   sec_cache_entry cache[SEC_CACHE];
   unsigned long clock;
   size_t iterations, factorizations;
@@ -41,5 +43,19 @@ int sec_an_solve(sec_an *a, catana_error *err);
 /* Contact-wire response at node p to a unit upward force there, with the
  * working set a->W (factored, or from the cache). */
 int sec_an_unit_response(sec_an *a, size_t p, double *uplift, catana_error *err);
+
+/* d u / d L0_j (the reduced unknowns, in a->u) with the working set a->W:
+ * one back-substitution with the factor of a->W; the contact-wire height at
+ * node p moves by a->u[a->sys.idx[DOF(p, DOF_CY)]] (0 where that is fixed).
+ * A slack dropper (W[j] = 0) gives 0. */
+int sec_an_length_response(sec_an *a, size_t j, catana_error *err);
+
+/* sec_an_init for catana_section_analyse's load (checked): the tensions,
+ * support height changes, point forces and dropper length changes. */
+int sec_an_from_load(sec_an *a, const catana_section_design *d,
+                     const catana_section_load *ld, catana_error *err);
+/* CATANA_OK or CATANA_EINVAL naming the bad field of the load. */
+int sec_load_check(const catana_section_design *d, const catana_section_load *ld,
+                   catana_error *err);
 
 #endif

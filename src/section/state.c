@@ -37,8 +37,9 @@ void catana_section_state_free(catana_section_state *st) {
   free(st);
 }
 
-static int check_load(const catana_section *s, const catana_section_load *ld,
-                      catana_error *err) {
+int sec_load_check(const catana_section_design *d, const catana_section_load *ld,
+                   catana_error *err) {
+  const catana_section *s = &d->in;
   if (!isfinite(ld->contact_tension_change_N) ||
       !isfinite(ld->messenger_tension_change_N))
     return catana_fail(err, CATANA_EINVAL, "load: tension changes %g, %g N are "
@@ -65,6 +66,36 @@ static int check_load(const catana_section *s, const catana_section_load *ld,
       return catana_fail(err, CATANA_EINVAL,
                          "load.messenger_height_change_m[%zu] is not finite", i);
   }
+  for (size_t j = 0; ld->dropper_length_change_m && j < d->summary.dropper_count;
+       j++) {
+    double L0 = d->droppers[j].unstretched_length_m;
+    double c = ld->dropper_length_change_m[j];
+    if (!(isfinite(c) && L0 + c > 0.0))
+      return catana_fail(err, CATANA_EINVAL,
+                         "load.dropper_length_change_m[%zu]: %g m leaves an "
+                         "unstretched length of %g m, expected > 0",
+                         j, c, L0 + c);
+  }
+  return CATANA_OK;
+}
+
+int sec_an_from_load(sec_an *a, const catana_section_design *d,
+                     const catana_section_load *ld, catana_error *err) {
+  int st = sec_an_init(a, d, ld->force_x_m, ld->force_count,
+                       ld->contact_tension_change_N,
+                       ld->messenger_tension_change_N,
+                       ld->contact_height_change_m,
+                       ld->messenger_height_change_m, err);
+  if (st)
+    return st;
+  for (size_t i = 0; i < ld->force_count; i++) {
+    long p = sec_mesh_find(&a->mesh, ld->force_x_m[i]);
+    if (p >= 0) /* the mesh holds a node at every load point */
+      a->node_force[p] += ld->force_N[i];
+  }
+  for (size_t j = 0; ld->dropper_length_change_m && j < a->mesh.dropper_count;
+       j++)
+    a->L0[j] += ld->dropper_length_change_m[j];
   return CATANA_OK;
 }
 
@@ -153,20 +184,12 @@ int catana_section_analyse(const catana_section_design *d,
   catana_section_load none;
   memset(&none, 0, sizeof none);
   const catana_section_load *ld = load ? load : &none;
-  int st = check_load(&d->in, ld, err);
+  int st = sec_load_check(d, ld, err);
   if (st)
     return st;
   sec_an a;
-  st = sec_an_init(&a, d, ld->force_x_m, ld->force_count,
-                   ld->contact_tension_change_N, ld->messenger_tension_change_N,
-                   ld->contact_height_change_m, ld->messenger_height_change_m, err);
-  if (st)
+  if ((st = sec_an_from_load(&a, d, ld, err)))
     return st;
-  for (size_t i = 0; i < ld->force_count; i++) {
-    long p = sec_mesh_find(&a.mesh, ld->force_x_m[i]);
-    if (p >= 0) /* the mesh holds a node at every load point */
-      a.node_force[p] += ld->force_N[i];
-  }
   if (!(st = sec_an_solve(&a, err)))
     st = state_take(&a, out, err);
   sec_an_free(&a);
