@@ -19,6 +19,7 @@ pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+find_package(Threads REQUIRED) # the tolerance Monte Carlo (src/section/tolerance.c)
 
 set(CATANA_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
     -Wstrict-prototypes -Wmissing-prototypes -Wundef -Wcast-qual -Wvla -Werror)
@@ -37,7 +38,7 @@ target_include_directories(catana_objects PUBLIC
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(catana_objects PRIVATE ${CATANA_WARNINGS})
-target_link_libraries(catana_objects PUBLIC PkgConfig::GSL PkgConfig::LAPACKE PkgConfig::OPENBLAS m)
+target_link_libraries(catana_objects PUBLIC PkgConfig::GSL PkgConfig::LAPACKE PkgConfig::OPENBLAS Threads::Threads m)
 
 add_library(catana_static STATIC $<TARGET_OBJECTS:catana_objects>)
 add_library(catana_shared SHARED $<TARGET_OBJECTS:catana_objects>)
@@ -47,7 +48,7 @@ foreach(t catana_static catana_shared)
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_link_libraries(${t} PUBLIC PkgConfig::GSL PkgConfig::LAPACKE PkgConfig::OPENBLAS m)
+  target_link_libraries(${t} PUBLIC PkgConfig::GSL PkgConfig::LAPACKE PkgConfig::OPENBLAS Threads::Threads m)
 endforeach()
 set_target_properties(catana_shared PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 

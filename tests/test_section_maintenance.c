@@ -183,10 +183,352 @@ static void sensitivity_should_be_the_reciprocal_dropper_force(void **state) {
   catana_section_design_free(d);
 }
 
+/* ---- adjustment ------------------------------------------------------- */
+
+static catana_adjust_result *adjust_ok(const catana_section_design *d,
+                                       const catana_survey *sv,
+                                       double min_change_m) {
+  catana_adjust_options o = {min_change_m, 0.0, 0.0};
+  catana_adjust_result *r = NULL;
+  catana_error err = {{0}};
+  int st = catana_section_adjust(d, sv, &o, &r, &err);
+  if (st != CATANA_OK)
+    fail_msg("adjust failed: %s: %s", catana_strerror(st), err.message);
+  return r;
+}
+
+/* A survey of the droppers listed (all when list is NULL) made by the full
+ * analysis with the length errors e. */
+typedef struct {
+  size_t count;
+  size_t dropper[128];
+  double height_m[128];
+  catana_survey sv;
+} survey_buf;
+
+static void make_survey(const catana_section_design *d, const double *e,
+                        const size_t *list, size_t count, size_t nd,
+                        size_t nh, survey_buf *b) {
+  double *y = malloc(nh * sizeof *y);
+  heights(d, e, 0, NULL, NULL, y, NULL);
+  b->count = list ? count : nd;
+  for (size_t i = 0; i < b->count; i++) {
+    b->dropper[i] = list ? list[i] : i;
+    b->height_m[i] = y[b->dropper[i]];
+  }
+  b->sv.count = b->count, b->sv.dropper = b->dropper, b->sv.height_m = b->height_m;
+  free(y);
+}
+
+static void full_survey_should_give_the_length_errors_back(void **state) {
+  (void)state;
+  section_case c;
+  seed_case_flexible(&c, 3);
+  catana_section_design *d = design_ok(&c.sec);
+  size_t nd = 27, nh = 30;
+  double e[27] = {0};
+  e[3] = 7.3e-3, e[11] = -5.6e-3, e[13] = 9.1e-3, e[20] = -4.2e-3, e[26] = 3.7e-3;
+  survey_buf b;
+  make_survey(d, e, NULL, 0, nd, nh, &b);
+  catana_adjust_result *r = adjust_ok(d, &b.sv, 2e-3);
+  for (size_t j = 0; j < nd; j++)
+    if (!(fabs(r->error_m[j] - e[j]) < 1e-4))
+      fail_msg("dropper %zu: estimated error %.4f mm, made with %.4f mm", j,
+               r->error_m[j] * 1e3, e[j] * 1e3);
+  assert_int_equal(r->complete, 1);
+  assert_int_equal(r->minimum_norm, 0);
+  assert_int_equal(r->undetermined_count, 0);
+  assert_int_equal(r->outlier_count, 0);
+  assert_int_equal(r->rank, nd);
+  assert_true(r->condition_number >= 1.0 && isfinite(r->condition_number));
+  assert_true(r->fit_residual_max_m < 1e-9);
+  /* every error is above the 2 mm threshold: the changes undo them */
+  assert_int_equal(r->change_count, 5);
+  for (size_t j = 0; j < nd; j++) {
+    assert_true(fabs(r->change_m[j] + e[j]) < 1e-9);
+    double L0 = 0.0;
+    catana_section_design_summary sm;
+    catana_section_design_get(d, &sm);
+    L0 = sm.droppers[j].unstretched_length_m;
+    assert_true(fabs(r->new_length_m[j] - L0) < 1e-9);
+  }
+  assert_true(r->predicted_max_deviation_m < 1e-9);
+  assert_true(r->installed_max_deviation_m > 1e-3);
+  catana_adjust_result_free(r);
+  catana_section_design_free(d);
+}
+
+/* Changes below the threshold are dropped and the rest re-solved: the
+ * kept changes are then the least-squares optimum over every row (normal
+ * equations: S_A^T (y - target) = 0), none below the threshold, and the
+ * wire is closer to target than by merely dropping the small changes. */
+static void small_changes_should_be_dropped_and_the_rest_resolved(void **state) {
+  (void)state;
+  section_case c;
+  seed_case_flexible(&c, 3);
+  catana_section_design *d = design_ok(&c.sec);
+  size_t nd = 27, nh = 30;
+  double e[27] = {0};
+  e[12] = 8.0e-3, e[13] = 1.5e-3, e[14] = -1.2e-3, e[5] = -6.5e-3;
+  survey_buf b;
+  make_survey(d, e, NULL, 0, nd, nh, &b);
+  catana_adjust_result *r = adjust_ok(d, &b.sv, 2e-3);
+  catana_length_sensitivity *s = sens_ok(d, NULL);
+  assert_true(r->change_count >= 1 && r->change_count <= 2);
+  assert_true(r->change_m[13] == 0.0 && r->change_m[14] == 0.0);
+  for (size_t j = 0; j < nd; j++)
+    assert_true(r->change_m[j] == 0.0 || fabs(r->change_m[j]) >= 2e-3);
+  double worst = 0.0;
+  for (size_t j = 0; j < nd; j++) {
+    if (r->change_m[j] == 0.0)
+      continue;
+    double g = 0.0;
+    for (size_t i = 0; i < nh; i++)
+      g += s->dydL[i * nd + j] * (r->predicted_height_m[i] - r->target_height_m[i]);
+    worst = fmax(worst, fabs(g));
+  }
+  if (!(worst < 1e-10))
+    fail_msg("kept changes are not the least-squares optimum: |S^T r| %.3g", worst);
+  double naive[27], y[30], dev = 0.0;
+  for (size_t j = 0; j < nd; j++)
+    naive[j] = fabs(e[j]) >= 2e-3 ? 0.0 : e[j]; /* -e where kept, leave the rest */
+  heights(d, naive, 0, NULL, NULL, y, NULL);
+  double ss_naive = 0.0, ss = 0.0;
+  for (size_t i = 0; i < nh; i++) {
+    ss_naive += (y[i] - r->target_height_m[i]) * (y[i] - r->target_height_m[i]);
+    ss += (r->predicted_height_m[i] - r->target_height_m[i]) *
+          (r->predicted_height_m[i] - r->target_height_m[i]);
+    dev = fmax(dev, fabs(y[i] - r->target_height_m[i]));
+  }
+  assert_true(ss < ss_naive);
+  assert_true(r->predicted_max_deviation_m <= dev + 1e-12);
+  catana_length_sensitivity_free(s);
+  catana_adjust_result_free(r);
+  catana_section_design_free(d);
+}
+
+/* Every other dropper measured: the survey is explained exactly by the
+ * minimum-norm errors, computed here independently by the normal equations
+ * of the underdetermined system, e = A^T (A A^T)^-1 r (GSL Cholesky). */
+static void incomplete_survey_should_give_the_minimum_norm_answer(void **state) {
+  (void)state;
+  section_case c;
+  seed_case_flexible(&c, 3);
+  catana_section_design *d = design_ok(&c.sec);
+  size_t nd = 27, nh = 30, m = 14, list[14];
+  for (size_t i = 0; i < m; i++)
+    list[i] = 2 * i;
+  double e[27] = {0};
+  e[4] = 6.0e-3, e[9] = -7.5e-3, e[16] = 5.0e-3;
+  survey_buf b;
+  make_survey(d, e, list, m, nd, nh, &b);
+  catana_adjust_result *r = adjust_ok(d, &b.sv, 2e-3);
+  assert_int_equal(r->complete, 0);
+  assert_int_equal(r->minimum_norm, 1);
+  assert_int_equal(r->rank, m);
+  assert_true(r->undetermined_count >= nd - m);
+  assert_true(r->fit_residual_max_m < 1e-9);
+  catana_length_sensitivity *s = sens_ok(d, NULL);
+  gsl_matrix *AAt = gsl_matrix_alloc(m, m);
+  gsl_vector *rhs = gsl_vector_alloc(m), *w = gsl_vector_alloc(m);
+  for (size_t i = 0; i < m; i++) {
+    gsl_vector_set(rhs, i, b.height_m[i] - s->height_m[list[i]]);
+    for (size_t k = 0; k < m; k++) {
+      double t = 0.0;
+      for (size_t j = 0; j < nd; j++)
+        t += s->dydL[list[i] * nd + j] * s->dydL[list[k] * nd + j];
+      gsl_matrix_set(AAt, i, k, t);
+    }
+  }
+  assert_int_equal(gsl_linalg_cholesky_decomp1(AAt), 0);
+  assert_int_equal(gsl_linalg_cholesky_solve(AAt, rhs, w), 0);
+  double norm_est = 0.0, norm_true = 0.0, worst = 0.0;
+  for (size_t j = 0; j < nd; j++) {
+    double x = 0.0;
+    for (size_t i = 0; i < m; i++)
+      x += s->dydL[list[i] * nd + j] * gsl_vector_get(w, i);
+    worst = fmax(worst, fabs(x - r->error_m[j]));
+    norm_est += r->error_m[j] * r->error_m[j];
+    norm_true += e[j] * e[j];
+  }
+  if (!(worst < 1e-8))
+    fail_msg("minimum-norm errors: max |diff| %.3g m from the normal equations",
+             worst);
+  assert_true(norm_est <= norm_true); /* the true errors explain it too */
+  /* unmeasured droppers carry part of the answer and are undetermined */
+  assert_int_equal(r->undetermined[1], 1);
+  gsl_matrix_free(AAt);
+  gsl_vector_free(rhs);
+  gsl_vector_free(w);
+  catana_length_sensitivity_free(s);
+  catana_adjust_result_free(r);
+  catana_section_design_free(d);
+}
+
+/* A dropper 60 mm too long hangs slack: the survey cannot say how long it
+ * is (flagged undetermined), the others come back to 0.1 mm. */
+static void slack_dropper_should_be_undetermined(void **state) {
+  (void)state;
+  section_case c;
+  seed_case_flexible(&c, 3);
+  catana_section_design *d = design_ok(&c.sec);
+  size_t nd = 27, nh = 30;
+  double e[27] = {0};
+  e[13] = 60e-3, e[3] = -4.0e-3;
+  catana_section_load ld;
+  memset(&ld, 0, sizeof ld);
+  ld.dropper_length_change_m = e;
+  catana_length_sensitivity *s = sens_ok(d, &ld);
+  assert_int_equal(s->slack[13], 1); /* the premise */
+  catana_length_sensitivity_free(s);
+  survey_buf b;
+  make_survey(d, e, NULL, 0, nd, nh, &b);
+  catana_adjust_result *r = adjust_ok(d, &b.sv, 2e-3);
+  assert_int_equal(r->undetermined[13], 1);
+  assert_int_equal(r->complete, 0);
+  for (size_t j = 0; j < nd; j++)
+    if (j != 13 && !(fabs(r->error_m[j] - e[j]) < 1e-4))
+      fail_msg("dropper %zu: %.4f mm, made with %.4f mm", j, r->error_m[j] * 1e3,
+               e[j] * 1e3);
+  assert_true(r->fit_residual_max_m < 1e-6);
+  assert_true(r->predicted_max_deviation_m < 1e-6); /* shortened back */
+  assert_true(r->change_m[13] < -2e-3);
+  catana_adjust_result_free(r);
+  catana_section_design_free(d);
+}
+
+static void bad_survey_should_be_refused(void **state) {
+  (void)state;
+  section_case c;
+  seed_case_flexible(&c, 1);
+  catana_section_design *d = design_ok(&c.sec);
+  catana_adjust_result *r = NULL;
+  catana_error err = {{0}};
+  size_t dup[2] = {3, 3}, far[1] = {9};
+  double h[2] = {-0.05, -0.05};
+  catana_survey sv = {2, dup, h};
+  assert_int_equal(catana_section_adjust(d, &sv, NULL, &r, &err), CATANA_EINVAL);
+  assert_non_null(strstr(err.message, "measured twice"));
+  catana_survey sv2 = {1, far, h};
+  assert_int_equal(catana_section_adjust(d, &sv2, NULL, &r, &err), CATANA_EINVAL);
+  assert_non_null(strstr(err.message, "is not a dropper"));
+  catana_survey sv3 = {0, far, h};
+  assert_int_equal(catana_section_adjust(d, &sv3, NULL, &r, &err), CATANA_EINVAL);
+  double nan_h[1] = {NAN};
+  catana_survey sv4 = {1, dup, nan_h};
+  assert_int_equal(catana_section_adjust(d, &sv4, NULL, &r, &err), CATANA_EINVAL);
+  assert_null(r);
+  catana_section_design_free(d);
+}
+
+/* ---- tolerance -------------------------------------------------------- */
+
+static catana_tolerance_result *tolerance_ok(const catana_section_design *d,
+                                             double sd, size_t N,
+                                             unsigned long seed, size_t nt) {
+  catana_tolerance_options o = {sd, N, seed, nt};
+  catana_tolerance_result *r = NULL;
+  catana_error err = {{0}};
+  int st = catana_section_tolerance(d, &o, &r, &err);
+  if (st != CATANA_OK)
+    fail_msg("tolerance failed: %s: %s", catana_strerror(st), err.message);
+  return r;
+}
+
+/* S = 3 mm leaves every dropper taut in all but about 1 in 4000 samples,
+ * (0.05 % over seeds), so the model is affine in the lengths and the Monte Carlo deviations are
+ * normal with the linear sd.  The sample p-quantile then has the standard error
+ * sd_i sqrt(p (1 - p) / N) / phi(z_p) (asymptotic normality of sample
+ * quantiles); the bound is 4.5 of those (two-sided 7e-6 per comparison,
+ * 90 comparisons).  The largest |deviation| of N samples is Gumbel-like
+ * with scale sd_i / z_max about its median: the bound is 6 scales. */
+static void tolerance_should_agree_with_the_linear_estimate(void **state) {
+  (void)state;
+  section_case c;
+  seed_case_flexible(&c, 3);
+  catana_section_design *d = design_ok(&c.sec);
+  const size_t N = 4000;
+  catana_tolerance_result *r = tolerance_ok(d, 3e-3, N, 20261214UL, 2);
+  assert_int_equal(r->samples, N);
+  assert_int_equal(r->height_count, 30);
+  /* a slack sample leaves the affine model; each one moves a sample
+   * quantile by at most one order statistic, about se / sqrt(N) */
+  if (r->slack_samples > N / 500)
+    fail_msg("%zu of %zu samples have a slack dropper", r->slack_samples, N);
+  const double p[3] = {0.05, 0.5, 0.95};
+  for (size_t i = 0; i < r->height_count; i++) {
+    double si = r->linear_sd_m[i];
+    assert_true(si > 0.5e-3 && si < 5e-3);
+    const double mc[3] = {r->p5_m[i], r->p50_m[i], r->p95_m[i]};
+    const double lin[3] = {r->linear_p5_m[i], 0.0, r->linear_p95_m[i]};
+    for (int k = 0; k < 3; k++) {
+      double z = gsl_cdf_ugaussian_Pinv(p[k]);
+      double phi = exp(-0.5 * z * z) / 2.5066282746310002; /* sqrt(2 pi) */
+      double se = si * sqrt(p[k] * (1 - p[k]) / (double)N) / phi;
+      if (!(fabs(mc[k] - lin[k]) <= 4.5 * se))
+        fail_msg("row %zu, p%.0f: Monte Carlo %.4f mm, linear %.4f mm, bound "
+                 "%.4f mm", i, 100 * p[k], mc[k] * 1e3, lin[k] * 1e3,
+                 4.5 * se * 1e3);
+    }
+    double zmax = r->linear_max_abs_m[i] / si;
+    assert_true(zmax > 3.0 && zmax < 4.5);
+    assert_true(fabs(r->max_abs_m[i] - r->linear_max_abs_m[i]) <= 6.0 * si / zmax);
+  }
+  catana_tolerance_result_free(r);
+  catana_section_design_free(d);
+}
+
+static int same_result(const catana_tolerance_result *a,
+                       const catana_tolerance_result *b) {
+  size_t n = a->height_count * sizeof(double);
+  return a->height_count == b->height_count &&
+         a->slack_samples == b->slack_samples && !memcmp(a->p5_m, b->p5_m, n) &&
+         !memcmp(a->p50_m, b->p50_m, n) && !memcmp(a->p95_m, b->p95_m, n) &&
+         !memcmp(a->max_abs_m, b->max_abs_m, n);
+}
+
+/* Bit for bit the same with the same seed, whatever the number of
+ * threads; another seed gives other samples.  S = 25 mm slackens some
+ * droppers, so the active set (and its factor cache) differs per thread. */
+static void tolerance_should_not_depend_on_the_threads(void **state) {
+  (void)state;
+  section_case c;
+  seed_case_flexible(&c, 2);
+  catana_section_design *d = design_ok(&c.sec);
+  catana_tolerance_result *a = tolerance_ok(d, 25e-3, 301, 7UL, 1);
+  catana_tolerance_result *b = tolerance_ok(d, 25e-3, 301, 7UL, 3);
+  catana_tolerance_result *a2 = tolerance_ok(d, 25e-3, 301, 7UL, 1);
+  catana_tolerance_result *e = tolerance_ok(d, 25e-3, 301, 8UL, 2);
+  assert_int_equal(b->threads, 3);
+  assert_true(a->slack_samples > 0);
+  assert_true(same_result(a, b));
+  assert_true(same_result(a, a2));
+  assert_false(same_result(a, e));
+  catana_tolerance_result_free(a);
+  catana_tolerance_result_free(b);
+  catana_tolerance_result_free(a2);
+  catana_tolerance_result_free(e);
+  catana_tolerance_options bad = {0.0, 100, 1, 1};
+  catana_error err = {{0}};
+  catana_tolerance_result *r = NULL;
+  assert_int_equal(catana_section_tolerance(d, &bad, &r, &err), CATANA_EINVAL);
+  bad.length_sd_m = 1e-3, bad.samples = 1;
+  assert_int_equal(catana_section_tolerance(d, &bad, &r, &err), CATANA_EINVAL);
+  assert_null(r);
+  catana_section_design_free(d);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(sensitivity_should_match_finite_differences),
       cmocka_unit_test(sensitivity_should_be_the_reciprocal_dropper_force),
+      cmocka_unit_test(full_survey_should_give_the_length_errors_back),
+      cmocka_unit_test(small_changes_should_be_dropped_and_the_rest_resolved),
+      cmocka_unit_test(incomplete_survey_should_give_the_minimum_norm_answer),
+      cmocka_unit_test(slack_dropper_should_be_undetermined),
+      cmocka_unit_test(bad_survey_should_be_refused),
+      cmocka_unit_test(tolerance_should_agree_with_the_linear_estimate),
+      cmocka_unit_test(tolerance_should_not_depend_on_the_threads),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

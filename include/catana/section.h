@@ -280,6 +280,7 @@ typedef struct {
   double *height_m; /* contact-wire height of the state at each row */
   int *slack;       /* per dropper: slack in the state */
   size_t slack_count;
+  double *force_N;  /* per dropper: its force in the state */
 } catana_length_sensitivity;
 
 /* The state under `load` (NULL: the design state), then one back-
@@ -313,7 +314,9 @@ typedef struct {
   double *error_m;       /* estimated as-installed length error, per dropper
                             (unstretched length - design), m */
   double *resolution;    /* diagonal of the resolution matrix: 1 determined */
-  int *undetermined;     /* resolution < 0.99, or slack as installed */
+  int *undetermined;     /* resolution < 0.99, or slack (or taut with no
+                            force) at the estimate: then the survey bounds
+                            its length only from below */
   size_t undetermined_count;
   int *outlier;          /* |error_m| > outlier_error_m */
   size_t outlier_count;

@@ -16,6 +16,7 @@ void catana_length_sensitivity_free(catana_length_sensitivity *s) {
   free(s->dydL);
   free(s->height_m);
   free(s->slack);
+  free(s->force_N);
   free(s);
 }
 
@@ -46,8 +47,9 @@ int catana_section_length_sensitivity(const catana_section_design *d,
     s->dydL = calloc(nh * nd + 1, sizeof(double));
     s->height_m = malloc(nh * sizeof(double));
     s->slack = calloc(nd + 1, sizeof(int));
+    s->force_N = calloc(nd + 1, sizeof(double));
   }
-  if (!s || !s->dydL || !s->height_m || !s->slack) {
+  if (!s || !s->dydL || !s->height_m || !s->slack || !s->force_N) {
     catana_length_sensitivity_free(s);
     return catana_fail(err, CATANA_ENOMEM, "out of memory for a %zu x %zu "
                        "sensitivity matrix", nh, nd);
@@ -63,6 +65,7 @@ int catana_section_length_sensitivity(const catana_section_design *d,
       s->height_m[i] = a.v[DOF(row_node(&a.mesh, i), DOF_CY)];
     for (size_t j = 0; j < nd; j++) {
       s->slack[j] = !a.W[j];
+      s->force_N[j] = a.T[j];
       s->slack_count += (size_t)s->slack[j];
     }
     for (size_t j = 0; j < nd && !st; j++) {

@@ -1,0 +1,243 @@
+/* Dropper-length tolerance: Monte Carlo over independent normal cut-length
+ * errors, beside the linear estimate from the length sensitivity (issue 7;
+ * docs/maintenance.md).
+ *
+ * Sample i draws its errors from its own generator (GSL taus2), seeded by
+ * a splitmix64 hash of (seed, i), and its deviations go to row i of one
+ * array; the threads only decide who computes which row.  So the result is
+ * the same bit for bit for any number of threads. */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <pthread.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <gsl/gsl_cdf.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+#include <gsl/gsl_sort.h>
+#include <gsl/gsl_statistics_double.h>
+
+#include "core/error.h"
+#include "section/analysis_impl.h"
+
+#define TOL_MAX_THREADS 64
+
+void catana_tolerance_result_free(catana_tolerance_result *r) {
+  if (!r)
+    return;
+  free(r->p5_m);
+  free(r->p50_m);
+  free(r->p95_m);
+  free(r->max_abs_m);
+  free(r->linear_sd_m);
+  free(r->linear_p5_m);
+  free(r->linear_p95_m);
+  free(r->linear_max_abs_m);
+  free(r);
+}
+
+/* splitmix64 (Steele, Lea, Flood 2014): decorrelated seeds for the
+ * per-sample streams. */
+static uint64_t mix64(uint64_t z) {
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+typedef struct {
+  const catana_section_design *d;
+  double sd;
+  uint64_t seed;
+  size_t samples, nh, nd;
+  const double *y0; /* design heights at the rows */
+  double *dev;      /* samples x nh */
+  size_t first, stride;
+  size_t slack;     /* samples with a slack dropper */
+  int status;
+  catana_error err;
+} tol_job;
+
+static size_t row_node(const sec_mesh *m, size_t i) {
+  return i < m->dropper_count ? m->dropper_node[i]
+                              : m->mid_node[i - m->dropper_count];
+}
+
+static void *tol_run(void *arg) {
+  tol_job *t = arg;
+  sec_an a; /* this thread's own workspace (factor cache included) */
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_taus2);
+  if (!rng) {
+    t->status = catana_fail(&t->err, CATANA_ENOMEM, "out of memory for a "
+                            "random number generator");
+    return NULL;
+  }
+  if ((t->status = sec_an_init(&a, t->d, NULL, 0, 0.0, 0.0, NULL, NULL, &t->err))) {
+    gsl_rng_free(rng);
+    return NULL;
+  }
+  for (size_t i = t->first; i < t->samples; i += t->stride) {
+    gsl_rng_set(rng, (unsigned long)mix64(mix64(t->seed) ^ (uint64_t)i));
+    for (size_t j = 0; j < t->nd; j++)
+      a.L0[j] = t->d->droppers[j].unstretched_length_m +
+                gsl_ran_gaussian_ziggurat(rng, t->sd);
+    if ((t->status = sec_an_solve(&a, &t->err)))
+      break;
+    double *row = t->dev + i * t->nh;
+    for (size_t r = 0; r < t->nh; r++)
+      row[r] = a.v[DOF(row_node(&a.mesh, r), DOF_CY)] - t->y0[r];
+    int slack = 0;
+    for (size_t j = 0; j < t->nd; j++)
+      slack |= !a.W[j];
+    t->slack += (size_t)slack;
+  }
+  sec_an_free(&a);
+  gsl_rng_free(rng);
+  return NULL;
+}
+
+static size_t online_cores(void) {
+  long n = sysconf(_SC_NPROCESSORS_ONLN);
+  return n > 0 ? (size_t)n : 1;
+}
+
+static catana_tolerance_result *result_alloc(size_t nh) {
+  catana_tolerance_result *r = calloc(1, sizeof *r);
+  if (!r)
+    return NULL;
+  double **v[] = {&r->p5_m, &r->p50_m, &r->p95_m, &r->max_abs_m,
+                  &r->linear_sd_m, &r->linear_p5_m, &r->linear_p95_m,
+                  &r->linear_max_abs_m};
+  for (size_t k = 0; k < sizeof v / sizeof v[0]; k++)
+    if (!(*v[k] = calloc(nh, sizeof(double)))) {
+      catana_tolerance_result_free(r);
+      return NULL;
+    }
+  return r;
+}
+
+/* Percentiles of each row from the sample array (column i of dev). */
+static void summarise(catana_tolerance_result *r, const double *dev,
+                      double *col) {
+  size_t N = r->samples, nh = r->height_count;
+  for (size_t i = 0; i < nh; i++) {
+    double mx = 0.0;
+    for (size_t k = 0; k < N; k++) {
+      col[k] = dev[k * nh + i];
+      mx = fmax(mx, fabs(col[k]));
+    }
+    gsl_sort(col, 1, N);
+    r->p5_m[i] = gsl_stats_quantile_from_sorted_data(col, 1, N, 0.05);
+    r->p50_m[i] = gsl_stats_quantile_from_sorted_data(col, 1, N, 0.50);
+    r->p95_m[i] = gsl_stats_quantile_from_sorted_data(col, 1, N, 0.95);
+    r->max_abs_m[i] = mx;
+  }
+}
+
+/* The linear model: deviation = sd x (row of dydL) . z, z standard normal,
+ * so normal with sd_i = sd |row i|.  The largest |deviation| of N samples
+ * has P(max < x) = (2 Phi(x / sd_i) - 1)^N; its median solves that = 1/2. */
+static void linear_estimate(catana_tolerance_result *r,
+                            const catana_length_sensitivity *s, double sd) {
+  size_t nd = s->dropper_count;
+  double z95 = gsl_cdf_ugaussian_Pinv(0.95);
+  double zmax = gsl_cdf_ugaussian_Pinv(0.5 * (1.0 + pow(0.5, 1.0 / (double)r->samples)));
+  for (size_t i = 0; i < r->height_count; i++) {
+    double ss = 0.0;
+    for (size_t j = 0; j < nd; j++)
+      ss += s->dydL[i * nd + j] * s->dydL[i * nd + j];
+    double si = sd * sqrt(ss);
+    r->linear_sd_m[i] = si;
+    r->linear_p5_m[i] = -z95 * si;
+    r->linear_p95_m[i] = z95 * si;
+    r->linear_max_abs_m[i] = zmax * si;
+  }
+}
+
+int catana_section_tolerance(const catana_section_design *d,
+                             const catana_tolerance_options *opt,
+                             catana_tolerance_result **out, catana_error *err) {
+  if (!out)
+    return catana_fail(err, CATANA_EINVAL, "out: NULL pointer");
+  *out = NULL;
+  if (!d || !opt)
+    return catana_fail(err, CATANA_EINVAL, "%s: NULL pointer",
+                       d ? "options" : "design");
+  if (!(isfinite(opt->length_sd_m) && opt->length_sd_m > 0.0))
+    return catana_fail(err, CATANA_EINVAL, "tolerance length_sd_m: %g, "
+                       "expected > 0", opt->length_sd_m);
+  if (opt->samples < 2)
+    return catana_fail(err, CATANA_EINVAL, "tolerance samples: %zu, expected "
+                       ">= 2", opt->samples);
+  size_t nd = d->summary.dropper_count, nh = nd + d->in.span_count;
+  size_t N = opt->samples;
+  if (N > SIZE_MAX / sizeof(double) / nh)
+    return catana_fail(err, CATANA_ERANGE, "tolerance samples: %zu x %zu "
+                       "heights do not fit in memory", N, nh);
+  size_t nt = opt->threads ? opt->threads : online_cores();
+  if (nt > TOL_MAX_THREADS)
+    nt = TOL_MAX_THREADS;
+  if (nt > N)
+    nt = N;
+  catana_length_sensitivity *s = NULL;
+  int st = catana_section_length_sensitivity(d, NULL, &s, err);
+  if (st)
+    return st;
+  catana_tolerance_result *r = result_alloc(nh);
+  double *dev = malloc(N * nh * sizeof *dev);
+  double *col = malloc(N * sizeof *col);
+  if (!r || !dev || !col) {
+    st = catana_fail(err, CATANA_ENOMEM, "out of memory for %zu samples of "
+                     "%zu heights", N, nh);
+    goto fail;
+  }
+  r->dropper_count = nd, r->span_count = d->in.span_count;
+  r->height_count = nh, r->samples = N, r->threads = nt;
+  tol_job jobs[TOL_MAX_THREADS];
+  pthread_t tid[TOL_MAX_THREADS];
+  size_t started = 0;
+  for (size_t t = 0; t < nt; t++) {
+    tol_job jb = {d, opt->length_sd_m, (uint64_t)opt->seed, N, nh, nd,
+                  s->height_m, dev, t, nt, 0, CATANA_OK, {{0}}};
+    jobs[t] = jb;
+  }
+  for (size_t t = 1; t < nt; t++) {
+    if (pthread_create(&tid[t], NULL, tol_run, &jobs[t]) != 0)
+      break; /* this thread's share goes to the caller's thread below */
+    started = t;
+  }
+  for (size_t t = started + 1; t < nt; t++) /* threads that did not start */
+    jobs[t].status = -1;
+  tol_run(&jobs[0]);
+  for (size_t t = 1; t <= started; t++)
+    pthread_join(tid[t], NULL);
+  for (size_t t = started + 1; t < nt; t++) { /* their samples, here */
+    jobs[t].status = CATANA_OK;
+    tol_run(&jobs[t]);
+  }
+  for (size_t t = 0; t < nt; t++) {
+    if (jobs[t].status) {
+      st = jobs[t].status;
+      if (err)
+        *err = jobs[t].err;
+      goto fail;
+    }
+    r->slack_samples += jobs[t].slack;
+  }
+  summarise(r, dev, col);
+  linear_estimate(r, s, opt->length_sd_m);
+  free(dev);
+  free(col);
+  catana_length_sensitivity_free(s);
+  *out = r;
+  return CATANA_OK;
+fail:
+  catana_tolerance_result_free(r);
+  free(dev);
+  free(col);
+  catana_length_sensitivity_free(s);
+  return st;
+}
