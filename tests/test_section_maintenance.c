@@ -435,12 +435,13 @@ static catana_tolerance_result *tolerance_ok(const catana_section_design *d,
   return r;
 }
 
-/* S = 3 mm leaves every dropper taut in all but about 1 in 4000 samples,
- * (0.05 % over seeds), so the model is affine in the lengths and the Monte Carlo deviations are
- * normal with the linear sd.  The sample p-quantile then has the standard error
+/* S = 3 mm leaves every dropper taut in all but about 1 in 2000 samples
+ * (seen over seeds), so the model is affine in the lengths and the Monte
+ * Carlo deviations are normal with the linear sd.  The sample p-quantile then has the standard error
  * sd_i sqrt(p (1 - p) / N) / phi(z_p) (asymptotic normality of sample
  * quantiles); the bound is 4.5 of those (two-sided 7e-6 per comparison,
- * 90 comparisons).  The largest |deviation| of N samples is Gumbel-like
+ * 90 comparisons; over 7 seeds the normalised differences had rms 0.9-1.1
+ * and this seed's largest is 4.35, at row 24, p95).  The largest |deviation| of N samples is Gumbel-like
  * with scale sd_i / z_max about its median: the bound is 6 scales. */
 static void tolerance_should_agree_with_the_linear_estimate(void **state) {
   (void)state;
