@@ -28,6 +28,8 @@ static const char help[] =
     "                dropper forces, installed and unstretched lengths\n"
     "  elasticity    static elasticity along a span of a section\n"
     "  tension       mid-span sag at T - dT and T + dT, coupled and dead-load\n"
+    "  adjust        dropper length changes from a survey of wire heights\n"
+    "  tolerance     wire height spread from random dropper cut errors\n"
     "  help [COMMAND]\n"
     "\n"
     "Without CASE.json a command runs the seed benchmark (the paper's 55 m\n"
@@ -51,6 +53,8 @@ static const command commands[] = {
     {"design", catana_cli_design, &catana_cli_design_text},
     {"elasticity", catana_cli_elasticity, &catana_cli_elasticity_text},
     {"tension", catana_cli_tension, &catana_cli_tension_text},
+    {"adjust", catana_cli_adjust, &catana_cli_adjust_text},
+    {"tolerance", catana_cli_tolerance, &catana_cli_tolerance_text},
 };
 #define COMMAND_COUNT (sizeof commands / sizeof commands[0])
 

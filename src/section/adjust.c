@@ -21,6 +21,7 @@
 #define ADJUST_MAX_ITER 30
 #define ADJUST_TOL_M 1e-10
 #define RESOLVED 0.99 /* resolution below this: not determined */
+#define ROUNDING_M 1e-9 /* a change this small is rounding, never listed */
 
 void catana_adjust_result_free(catana_adjust_result *r) {
   if (!r)
@@ -236,7 +237,8 @@ static int correct(const catana_section_design *d, double min_change,
   }
   for (size_t j = 0; j < nd; j++) {
     r->change_m[j] = -r->error_m[j];
-    keep[j] = fabs(r->change_m[j]) >= min_change && r->change_m[j] != 0.0;
+    keep[j] = fabs(r->change_m[j]) >= min_change &&
+              fabs(r->change_m[j]) > ROUNDING_M;
   }
   for (;;) { /* re-solve the kept changes until none falls below */
     size_t nk = 0;
@@ -269,7 +271,8 @@ static int correct(const catana_section_design *d, double min_change,
     }
     int dropped = 0;
     for (size_t k = 0; k < nk; k++)
-      if (fabs(r->change_m[col[k]]) < min_change) {
+      if (fabs(r->change_m[col[k]]) < min_change ||
+          fabs(r->change_m[col[k]]) <= ROUNDING_M) {
         keep[col[k]] = 0;
         dropped = 1;
       }

@@ -1,0 +1,459 @@
+/* catana adjust: dropper adjustment from a survey of contact-wire heights
+ * (issue 7; docs/maintenance.md): the as-installed length errors that
+ * explain the survey, and the work list of length changes that brings the
+ * wire back onto its design. */
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "commands.h"
+#include "section_run.h"
+#include "solve.h"
+#include "survey_file.h"
+
+/* A surveyed height this far from the design is not a dropper-length
+ * error: a typo, a wrong dropper number, a wrong datum. */
+#define SURVEY_MAX_DEVIATION_MM 250.0
+/* An estimated length error beyond this is flagged as an outlier. */
+#define OUTLIER_ERROR_MM 50.0
+
+const catana_cli_command_text catana_cli_adjust_text = {
+    "adjust",
+    "usage: catana adjust [CASE.json] --measured SURVEY.csv "
+    "[--min-change-mm D] [--json] [--csv DIR]",
+    "usage: catana adjust [CASE.json] --measured SURVEY.csv "
+    "[--min-change-mm D] [--json] [--csv DIR]\n"
+    "\n"
+    "Dropper adjustment from a survey (coupled section model): estimates the\n"
+    "as-installed dropper lengths that explain the surveyed contact-wire\n"
+    "heights (least squares with the sensitivity of the heights to the\n"
+    "lengths, iterated with the full analysis; the minimum-norm answer where\n"
+    "the survey does not determine every length, and it says so), then the\n"
+    "length change of each dropper that brings the wire back onto its design\n"
+    "and the heights after it (predicted).  Changes below --min-change-mm are\n"
+    "dropped and the rest re-solved, so the work list stays short.  Without\n"
+    "CASE.json: the seed span over 10 spans, flexible steady arms.\n"
+    "\n"
+    "SURVEY.csv: rows span,dropper,height_mm (numbered from 1; any subset of\n"
+    "the droppers; height in mm above the registration height, y up; more\n"
+    "columns may follow and are ignored); an optional header line naming\n"
+    "span,dropper,height_mm first; blank lines and lines starting with '#'\n"
+    "are skipped.  A height more than 250 mm from the design is refused.\n"
+    "\n"
+    "options:\n"
+    "  --measured FILE   the survey (required)\n"
+    "  --min-change-mm D smallest change on the work list, mm, >= 0 (default 2)\n"
+    "  --json            print JSON\n"
+    "  --csv DIR         also write DIR/adjust.csv (one row per dropper)\n"
+    "  -h, --help        this help\n"
+    "\n"
+    "An estimated length error above 50 mm is flagged as an outlier with a\n"
+    "warning (check that survey row).\n"
+    "\n"
+    "exit status: 0 success (warnings go to stderr), 1 numerical failure,\n"
+    "2 bad case file, survey or option.\n"};
+
+typedef struct {
+  const catana_cli_section *u;
+  const catana_survey_file *sv;
+  const char *survey_path;
+  const catana_adjust_result *r;
+  double min_change_mm;
+  size_t *local;      /* per dropper: 1-based index in its span */
+  size_t *survey_row; /* per dropper: survey row + 1, 0 if not measured */
+} adjust_run;
+
+static size_t dspan(const adjust_run *a, size_t j) {
+  return a->u->sum.droppers[j].span + 1;
+}
+
+/* Registration height at section coordinate x: linear between supports. */
+static double registration_m(const catana_section *s, size_t span, double pos) {
+  double a = s->supports[span].contact_height_m;
+  double b = s->supports[span + 1].contact_height_m;
+  return a + (b - a) * pos / s->spans[span].length_m;
+}
+
+/* The surveyed heights against the design: one far off is a typo. */
+static int check_plausible(const adjust_run *a) {
+  const catana_section *s = &a->u->in.section;
+  for (size_t i = 0; i < a->sv->count; i++) {
+    const catana_section_dropper *d = &a->u->sum.droppers[a->sv->global[i]];
+    double target_mm =
+        (d->contact_height_m - registration_m(s, d->span, d->position_m)) * 1e3;
+    double off = a->sv->height_mm[i] - target_mm;
+    if (fabs(off) > SURVEY_MAX_DEVIATION_MM) {
+      catana_cli_error("adjust: %s: line %zu, column 3 (height_mm): %g is "
+                       "%.1f mm from the design height %.1f mm of span %zu, "
+                       "dropper %zu; more than %.0f mm is not a dropper-length "
+                       "error (a typo, a wrong dropper number or datum?)",
+                       a->survey_path, a->sv->line[i], a->sv->height_mm[i], off,
+                       target_mm, a->sv->span[i], a->sv->dropper[i],
+                       SURVEY_MAX_DEVIATION_MM);
+      return CATANA_EXIT_USAGE;
+    }
+  }
+  return 0;
+}
+
+static int result_finite(const catana_adjust_result *r) {
+  for (size_t j = 0; j < r->dropper_count; j++) {
+    const double v[] = {r->error_m[j], r->change_m[j], r->new_length_m[j],
+                        r->resolution[j]};
+    if (!catana_cli_all_finite(v, 4))
+      return 0;
+  }
+  const double v[] = {r->fit_residual_rms_m, r->fit_residual_max_m,
+                      r->predicted_max_deviation_m,
+                      r->installed_max_deviation_m};
+  return catana_cli_all_finite(v, 4) &&
+         catana_cli_all_finite(r->predicted_height_m, r->height_count) &&
+         catana_cli_all_finite(r->installed_height_m, r->height_count);
+}
+
+static void print_text(catana_cli_text *t, const adjust_run *a) {
+  const catana_adjust_result *r = a->r;
+  size_t nd = r->dropper_count;
+  catana_cli_text_printf(t, "%s\n", a->u->c->name);
+  catana_cli_text_printf(t, "survey %s: %zu of %zu droppers measured\n",
+                         a->survey_path, r->measured_count, nd);
+  if (r->minimum_norm)
+    catana_cli_text_printf(
+        t, "incomplete survey: it does not determine every dropper length; "
+           "the estimate is the minimum-norm least-squares answer (the "
+           "smallest length errors that explain the survey), and %zu "
+           "dropper%s not determined by it (list below)\n",
+        r->undetermined_count, r->undetermined_count == 1 ? " is" : "s are");
+  else if (!r->complete)
+    catana_cli_text_printf(t, "%zu dropper%s not determined (list below)\n",
+                           r->undetermined_count,
+                           r->undetermined_count == 1 ? " is" : "s are");
+  else
+    catana_cli_text_printf(t, "complete survey: every dropper length is "
+                              "determined\n");
+  catana_cli_text_printf(t, "fit residual %.3f mm rms (max %.3f mm); ",
+                         r->fit_residual_rms_m * 1e3,
+                         r->fit_residual_max_m * 1e3);
+  if (isfinite(r->condition_number))
+    catana_cli_text_printf(t, "condition number %.3g (rank %zu of %zu)\n",
+                           r->condition_number, r->rank, nd);
+  else
+    catana_cli_text_printf(t, "rank 0: the survey says nothing\n");
+  catana_cli_text_printf(t, "as installed (estimate): largest deviation "
+                            "from the design %.2f mm\n\n",
+                         r->installed_max_deviation_m * 1e3);
+  catana_cli_text_printf(t, "work list: %zu change%s of at least %g mm "
+                            "(+ = lengthen)\n",
+                         r->change_count, r->change_count == 1 ? "" : "s",
+                         a->min_change_mm);
+  if (r->change_count) {
+    catana_cli_text_printf(t, "    span  dropper  change (mm)  new length (m)"
+                              "  done\n");
+    for (size_t j = 0; j < nd; j++)
+      if (r->change_m[j] != 0.0)
+        catana_cli_text_printf(t, "%8zu %8zu %+12.1f %15.4f  [ ]\n",
+                               dspan(a, j), a->local[j], r->change_m[j] * 1e3,
+                               r->new_length_m[j]);
+  }
+  catana_cli_text_printf(t, "\nafter the changes (predicted): largest "
+                            "deviation from the design %.2f mm (droppers and "
+                            "mid-spans)\n",
+                         r->predicted_max_deviation_m * 1e3);
+  if (r->undetermined_count) {
+    catana_cli_text_printf(t, "\nnot determined by the survey (resolution: 1 "
+                              "determined, 0 not at all):\n");
+    catana_cli_text_printf(t, "    span  dropper  measured  resolution\n");
+    for (size_t j = 0; j < nd; j++)
+      if (r->undetermined[j])
+        catana_cli_text_printf(t, "%8zu %8zu %9s %11.3f\n", dspan(a, j),
+                               a->local[j], a->survey_row[j] ? "yes" : "no",
+                               r->resolution[j]);
+  }
+}
+
+static void json_finite(cJSON *o, const char *key, double v, int *ok) {
+  if (isfinite(v))
+    catana_cli_json_number(o, key, v, ok);
+  else
+    catana_cli_json_null(o, key, ok);
+}
+
+static cJSON *result_json(const adjust_run *a, int *ok) {
+  const catana_adjust_result *r = a->r;
+  size_t nd = r->dropper_count;
+  cJSON *o = cJSON_CreateObject();
+  if (!o) {
+    *ok = 0;
+    return NULL;
+  }
+  catana_cli_json_string(o, "case", a->u->c->name, ok);
+  catana_cli_json_string(o, "survey", a->survey_path, ok);
+  cJSON *ch = catana_cli_json_add(o, "changes", cJSON_CreateArray(), ok);
+  for (size_t j = 0; ch && j < nd; j++) {
+    if (r->change_m[j] == 0.0)
+      continue;
+    cJSON *c = catana_cli_json_add(ch, NULL, cJSON_CreateObject(), ok);
+    if (!c)
+      break;
+    catana_cli_json_number(c, "span", (double)dspan(a, j), ok);
+    catana_cli_json_number(c, "dropper", (double)a->local[j], ok);
+    catana_cli_json_number(c, "change_mm", r->change_m[j] * 1e3, ok);
+    catana_cli_json_number(c, "new_length_m", r->new_length_m[j], ok);
+  }
+  catana_cli_json_number(o, "fit_residual_mm", r->fit_residual_rms_m * 1e3, ok);
+  catana_cli_json_number(o, "predicted_max_deviation_mm",
+                         r->predicted_max_deviation_m * 1e3, ok);
+  catana_cli_json_number(o, "fit_residual_max_mm", r->fit_residual_max_m * 1e3,
+                         ok);
+  json_finite(o, "condition_number", r->condition_number, ok);
+  catana_cli_json_number(o, "rank", (double)r->rank, ok);
+  catana_cli_json_number(o, "measured_count", (double)r->measured_count, ok);
+  catana_cli_json_number(o, "dropper_count", (double)nd, ok);
+  catana_cli_json_bool(o, "complete", r->complete, ok);
+  catana_cli_json_string(o, "estimate",
+                         r->minimum_norm ? "minimum-norm" : "determined", ok);
+  catana_cli_json_number(o, "installed_max_deviation_mm",
+                         r->installed_max_deviation_m * 1e3, ok);
+  catana_cli_json_number(o, "min_change_mm", a->min_change_mm, ok);
+  cJSON *un = catana_cli_json_add(o, "undetermined", cJSON_CreateArray(), ok);
+  cJSON *ol = catana_cli_json_add(o, "outliers", cJSON_CreateArray(), ok);
+  cJSON *ds = catana_cli_json_add(o, "droppers", cJSON_CreateArray(), ok);
+  for (size_t j = 0; j < nd && un && ol && ds; j++) {
+    if (r->undetermined[j]) {
+      cJSON *u = catana_cli_json_add(un, NULL, cJSON_CreateObject(), ok);
+      if (u) {
+        catana_cli_json_number(u, "span", (double)dspan(a, j), ok);
+        catana_cli_json_number(u, "dropper", (double)a->local[j], ok);
+        catana_cli_json_number(u, "resolution", r->resolution[j], ok);
+        catana_cli_json_bool(u, "measured", a->survey_row[j] != 0, ok);
+      }
+    }
+    if (r->outlier[j]) {
+      cJSON *u = catana_cli_json_add(ol, NULL, cJSON_CreateObject(), ok);
+      if (u) {
+        catana_cli_json_number(u, "span", (double)dspan(a, j), ok);
+        catana_cli_json_number(u, "dropper", (double)a->local[j], ok);
+        catana_cli_json_number(u, "error_mm", r->error_m[j] * 1e3, ok);
+        if (a->survey_row[j])
+          catana_cli_json_number(u, "line",
+                                 (double)a->sv->line[a->survey_row[j] - 1], ok);
+        else
+          catana_cli_json_null(u, "line", ok);
+      }
+    }
+    cJSON *d = catana_cli_json_add(ds, NULL, cJSON_CreateObject(), ok);
+    if (!d)
+      break;
+    catana_cli_json_number(d, "span", (double)dspan(a, j), ok);
+    catana_cli_json_number(d, "dropper", (double)a->local[j], ok);
+    if (a->survey_row[j])
+      catana_cli_json_number(d, "measured_height_mm",
+                             a->sv->height_mm[a->survey_row[j] - 1], ok);
+    else
+      catana_cli_json_null(d, "measured_height_mm", ok);
+    catana_cli_json_number(d, "estimated_error_mm", r->error_m[j] * 1e3, ok);
+    catana_cli_json_bool(d, "determined", !r->undetermined[j], ok);
+    catana_cli_json_number(d, "change_mm", r->change_m[j] * 1e3, ok);
+    catana_cli_json_number(d, "new_length_m", r->new_length_m[j], ok);
+    catana_cli_json_number(d, "target_height_mm", r->target_height_m[j] * 1e3,
+                           ok);
+    catana_cli_json_number(d, "predicted_height_mm",
+                           r->predicted_height_m[j] * 1e3, ok);
+  }
+  cJSON *ms = catana_cli_json_add(o, "midspans", cJSON_CreateArray(), ok);
+  for (size_t k = 0; ms && k < r->span_count; k++) {
+    cJSON *m = catana_cli_json_add(ms, NULL, cJSON_CreateObject(), ok);
+    if (!m)
+      break;
+    catana_cli_json_number(m, "span", (double)(k + 1), ok);
+    catana_cli_json_number(m, "target_height_mm",
+                           r->target_height_m[nd + k] * 1e3, ok);
+    catana_cli_json_number(m, "predicted_height_mm",
+                           r->predicted_height_m[nd + k] * 1e3, ok);
+  }
+  return o;
+}
+
+static int write_csv(const char *dir, const adjust_run *a) {
+  char message[CATANA_ERROR_MESSAGE_SIZE];
+  catana_cli_pending_file file;
+  memset(&file, 0, sizeof file);
+  if (catana_cli_make_directory(dir) != 0) {
+    catana_cli_error("adjust: --csv %s: cannot create the directory: %s", dir,
+                     strerror(errno));
+    return CATANA_EXIT_USAGE;
+  }
+  const catana_adjust_result *r = a->r;
+  catana_cli_text t = {0};
+  catana_cli_text_append(&t, "span,dropper,measured_height_mm,"
+                             "estimated_error_mm,determined,change_mm,"
+                             "new_length_m,target_height_mm,"
+                             "predicted_height_mm\n");
+  for (size_t j = 0; j < r->dropper_count; j++) {
+    char m[32] = "", e[32], c[32], l[32], g[32], p[32];
+    if (a->survey_row[j])
+      catana_cli_format_number(m, a->sv->height_mm[a->survey_row[j] - 1]);
+    catana_cli_text_printf(
+        &t, "%zu,%zu,%s,%s,%d,%s,%s,%s,%s\n", dspan(a, j), a->local[j], m,
+        catana_cli_format_number(e, r->error_m[j] * 1e3), !r->undetermined[j],
+        catana_cli_format_number(c, r->change_m[j] * 1e3),
+        catana_cli_format_number(l, r->new_length_m[j]),
+        catana_cli_format_number(g, r->target_height_m[j] * 1e3),
+        catana_cli_format_number(p, r->predicted_height_m[j] * 1e3));
+  }
+  char path[4096];
+  snprintf(path, sizeof path, "%s/adjust.csv", dir);
+  int failed = t.failed;
+  int rc = failed ? -1 : catana_cli_prepare_file(path, &t, &file, message);
+  catana_cli_text_free(&t);
+  if (rc != 0) {
+    catana_cli_error("adjust: --csv: %s", failed ? "out of memory" : message);
+    return CATANA_EXIT_USAGE;
+  }
+  if (catana_cli_commit_files(&file, 1, message) != 0) {
+    catana_cli_error("adjust: --csv: %s", message);
+    return CATANA_EXIT_USAGE;
+  }
+  return CATANA_EXIT_OK;
+}
+
+static void print_warnings(const adjust_run *a) {
+  const catana_adjust_result *r = a->r;
+  for (size_t j = 0; j < r->dropper_count; j++) {
+    if (!r->outlier[j])
+      continue;
+    if (a->survey_row[j])
+      fprintf(stderr, "catana: warning: adjust: %s: line %zu: span %zu, "
+                      "dropper %zu: estimated length error %+.1f mm is beyond "
+                      "%.0f mm: an outlier (check that row: a typo or a wrong "
+                      "dropper number?)\n",
+              a->survey_path, a->sv->line[a->survey_row[j] - 1], dspan(a, j),
+              a->local[j], r->error_m[j] * 1e3, OUTLIER_ERROR_MM);
+    else
+      fprintf(stderr, "catana: warning: adjust: %s: span %zu, dropper %zu "
+                      "(not measured): estimated length error %+.1f mm is "
+                      "beyond %.0f mm: an outlier (check the survey rows "
+                      "near it)\n",
+              a->survey_path, dspan(a, j), a->local[j], r->error_m[j] * 1e3,
+              OUTLIER_ERROR_MM);
+  }
+}
+
+/* The survey as the library takes it: heights in the section frame, m. */
+static int run(adjust_run *a, catana_adjust_result **r) {
+  const catana_cli_section *u = a->u;
+  const catana_section *s = &u->in.section;
+  size_t nd = u->sum.dropper_count, m = a->sv->count;
+  double *h = malloc((m + 1) * sizeof *h);
+  if (!h) {
+    catana_cli_error("adjust: out of memory");
+    return CATANA_EXIT_FAILURE;
+  }
+  for (size_t i = 0; i < m; i++) {
+    const catana_section_dropper *d = &u->sum.droppers[a->sv->global[i]];
+    h[i] = registration_m(s, d->span, d->position_m) + a->sv->height_mm[i] * 1e-3;
+    a->survey_row[a->sv->global[i]] = i + 1;
+  }
+  for (size_t j = 0, k = 0; j < nd; j++, k++) {
+    if (j > 0 && u->sum.droppers[j].span != u->sum.droppers[j - 1].span)
+      k = 0;
+    a->local[j] = k + 1;
+  }
+  catana_survey sv = {m, a->sv->global, h};
+  catana_adjust_options o = {a->min_change_mm * 1e-3, 0.0,
+                             OUTLIER_ERROR_MM * 1e-3};
+  catana_error err = {{0}};
+  int ls = catana_section_adjust(u->d, &sv, &o, r, &err);
+  free(h);
+  if (ls)
+    return catana_cli_library_error("adjust", u->c, ls, &err);
+  if (!*r || (*r)->dropper_count != nd || !result_finite(*r)) {
+    catana_cli_error("adjust: %s: %s: the adjustment holds a non-finite value "
+                     "(numerical failure)",
+                     u->c->source, u->c->name);
+    return CATANA_EXIT_FAILURE;
+  }
+  return 0;
+}
+
+int catana_cli_adjust(int argc, char **argv) {
+  const catana_cli_command_text *text = &catana_cli_adjust_text;
+  catana_cli_option opts[] = {{"--measured", "FILE", 0, NULL},
+                              {"--min-change-mm", "D", 0, NULL},
+                              {"--json", NULL, 0, NULL},
+                              {"--csv", "DIR", 0, NULL}};
+  const char *path = NULL;
+  int st = catana_cli_parse_options(text, argc, argv, opts, 4, &path);
+  if (st >= 0)
+    return st;
+  if (!opts[0].given)
+    return catana_cli_usage_error(text, "option '--measured SURVEY.csv' is "
+                                        "required");
+  adjust_run a;
+  memset(&a, 0, sizeof a);
+  a.survey_path = opts[0].value;
+  a.min_change_mm = 2.0;
+  if (opts[1].given &&
+      catana_cli_parse_real(text, "--min-change-mm", opts[1].value, 0.0, 0,
+                            1000.0, "length change in mm", &a.min_change_mm))
+    return CATANA_EXIT_USAGE;
+  catana_cli_section u;
+  st = catana_cli_section_load("adjust", path, &u);
+  a.u = &u;
+  catana_survey_file sv;
+  memset(&sv, 0, sizeof sv);
+  a.sv = &sv;
+  catana_adjust_result *r = NULL;
+  catana_cli_text out = {0};
+  if (!st) {
+    catana_error err = {{0}};
+    int rs = catana_survey_read(a.survey_path, &u.in.section, &sv, &err);
+    if (rs) {
+      catana_cli_error("adjust: %s", err.message);
+      st = catana_cli_exit_status(rs);
+    }
+  }
+  if (!st)
+    st = check_plausible(&a);
+  if (!st) {
+    size_t nd = u.sum.dropper_count;
+    a.local = calloc(nd + 1, sizeof *a.local);
+    a.survey_row = calloc(nd + 1, sizeof *a.survey_row);
+    if (!a.local || !a.survey_row) {
+      catana_cli_error("adjust: out of memory");
+      st = CATANA_EXIT_FAILURE;
+    } else {
+      st = run(&a, &r);
+    }
+  }
+  a.r = r;
+  if (!st) {
+    int ok = 1;
+    if (opts[2].given) {
+      cJSON *doc = result_json(&a, &ok);
+      if (doc)
+        catana_cli_json_print(doc, &out, &ok);
+      cJSON_Delete(doc);
+    } else {
+      print_text(&out, &a);
+    }
+    if (!ok || out.failed) {
+      catana_cli_error("adjust: out of memory while formatting the output");
+      st = CATANA_EXIT_FAILURE;
+    }
+  }
+  if (!st && opts[3].given)
+    st = write_csv(opts[3].value, &a);
+  if (!st) {
+    print_warnings(&a);
+    st = catana_cli_text_write(&out, stdout);
+  }
+  free(a.local);
+  free(a.survey_row);
+  catana_adjust_result_free(r);
+  catana_cli_text_free(&out);
+  catana_survey_file_free(&sv);
+  catana_cli_section_free(&u);
+  return st;
+}

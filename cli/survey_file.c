@@ -1,0 +1,242 @@
+/* catana CLI: the survey file of `catana adjust` (see survey_file.h). */
+#include "survey_file.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "case_file.h"
+
+static const char *const column_names[3] = {"span", "dropper", "height_mm"};
+
+static int fail(catana_error *err, int status, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static int fail(catana_error *err, int status, const char *fmt, ...) {
+  if (err) {
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err->message, sizeof err->message, fmt, ap);
+    va_end(ap);
+  }
+  return status;
+}
+
+void catana_survey_file_free(catana_survey_file *f) {
+  if (!f)
+    return;
+  free(f->span);
+  free(f->dropper);
+  free(f->global);
+  free(f->height_mm);
+  free(f->line);
+  memset(f, 0, sizeof *f);
+}
+
+static int read_all(const char *path, char **out, catana_error *err) {
+  FILE *f = fopen(path, "rb");
+  if (!f)
+    return fail(err, CATANA_EINVAL, "%s: cannot open the survey: %s", path,
+                strerror(errno));
+  size_t cap = 4096, n = 0;
+  char *buf = malloc(cap);
+  while (buf) {
+    size_t got = fread(buf + n, 1, cap - n - 1, f);
+    n += got;
+    if (got == 0)
+      break;
+    if (n + 1 == cap) {
+      if (cap > CATANA_CASE_FILE_MAX_BYTES) {
+        free(buf);
+        fclose(f);
+        return fail(err, CATANA_ERANGE, "%s: the survey is larger than %zu "
+                    "bytes", path, (size_t)CATANA_CASE_FILE_MAX_BYTES);
+      }
+      char *grown = realloc(buf, cap * 2);
+      if (!grown)
+        free(buf);
+      buf = grown;
+      cap *= 2;
+    }
+  }
+  int bad = ferror(f);
+  fclose(f);
+  if (!buf)
+    return fail(err, CATANA_ENOMEM, "%s: out of memory", path);
+  if (bad) {
+    free(buf);
+    return fail(err, CATANA_EINVAL, "%s: cannot read the survey", path);
+  }
+  buf[n] = '\0';
+  if (strlen(buf) != n) {
+    free(buf);
+    return fail(err, CATANA_EINVAL, "%s: holds a NUL byte: not a CSV text", path);
+  }
+  *out = buf;
+  return CATANA_OK;
+}
+
+/* The field without surrounding blanks, in place. */
+static char *trim(char *s) {
+  while (*s == ' ' || *s == '\t')
+    s++;
+  size_t n = strlen(s);
+  while (n > 0 && (s[n - 1] == ' ' || s[n - 1] == '\t' || s[n - 1] == '\r'))
+    s[--n] = '\0';
+  return s;
+}
+
+/* Splits the first three comma-separated fields of a line in place. */
+static size_t split3(char *line, char *field[3]) {
+  size_t n = 0;
+  char *p = line;
+  while (n < 3) {
+    field[n++] = p;
+    char *c = strchr(p, ',');
+    if (!c)
+      break;
+    *c = '\0';
+    p = c + 1;
+  }
+  for (size_t i = 0; i < n; i++)
+    field[i] = trim(field[i]);
+  return n;
+}
+
+static int whole_number(const char *s, size_t *out) {
+  size_t v = 0;
+  if (!*s)
+    return 0;
+  for (const char *p = s; *p; p++) {
+    if (*p < '0' || *p > '9' || v > 1000000000)
+      return 0;
+    v = v * 10 + (size_t)(*p - '0');
+  }
+  *out = v;
+  return 1;
+}
+
+static int is_header(char *const field[3], size_t n) {
+  size_t v;
+  return n >= 1 && !whole_number(field[0], &v) &&
+         (field[0][0] < '0' || field[0][0] > '9') && field[0][0] != '-' &&
+         field[0][0] != '+';
+}
+
+typedef struct {
+  const char *path;
+  const catana_section *s;
+  size_t *first; /* per global dropper: line of its row, 0 if none */
+  catana_survey_file *out; /* room for every dropper: a row more is a duplicate */
+} reader;
+
+static int add_row(reader *rd, size_t lineno, char *const field[3],
+                   catana_error *err) {
+  const catana_section *s = rd->s;
+  size_t span, dropper;
+  const char *p = rd->path;
+  if (!whole_number(field[0], &span))
+    return fail(err, CATANA_EINVAL, "%s: line %zu, column 1 (span): '%s' is "
+                "not a whole number", p, lineno, field[0]);
+  if (span < 1 || span > s->span_count)
+    return fail(err, CATANA_EINVAL, "%s: line %zu, column 1 (span): %zu is not "
+                "a span of the case (1 to %zu)", p, lineno, span, s->span_count);
+  if (!whole_number(field[1], &dropper))
+    return fail(err, CATANA_EINVAL, "%s: line %zu, column 2 (dropper): '%s' is "
+                "not a whole number", p, lineno, field[1]);
+  size_t count = s->spans[span - 1].dropper_count;
+  if (dropper < 1 || dropper > count)
+    return fail(err, CATANA_EINVAL, "%s: line %zu, column 2 (dropper): %zu is "
+                "not a dropper of span %zu (it has %zu, numbered from 1)",
+                p, lineno, dropper, span, count);
+  char *end = NULL;
+  errno = 0;
+  double h = strtod(field[2], &end);
+  if (!field[2][0] || *end != '\0' || !isfinite(h) || errno == ERANGE)
+    return fail(err, CATANA_EINVAL, "%s: line %zu, column 3 (height_mm): '%s' "
+                "is not a finite number (mm, above the registration height)",
+                p, lineno, field[2]);
+  size_t g = dropper - 1;
+  for (size_t k = 0; k + 1 < span; k++)
+    g += s->spans[k].dropper_count;
+  if (rd->first[g])
+    return fail(err, CATANA_EINVAL, "%s: line %zu: span %zu, dropper %zu is "
+                "already measured on line %zu (a duplicated row?)",
+                p, lineno, span, dropper, rd->first[g]);
+  rd->first[g] = lineno;
+  catana_survey_file *o = rd->out;
+  size_t i = o->count++;
+  o->span[i] = span, o->dropper[i] = dropper, o->global[i] = g;
+  o->height_mm[i] = h, o->line[i] = lineno;
+  return CATANA_OK;
+}
+
+static int parse(reader *rd, char *text, catana_error *err) {
+  size_t lineno = 0;
+  int seen_row = 0;
+  char *line = text;
+  while (line && *line) {
+    char *nl = strchr(line, '\n');
+    if (nl)
+      *nl = '\0';
+    lineno++;
+    char *t = trim(line);
+    if (*t && *t != '#') {
+      char *field[3] = {NULL, NULL, NULL};
+      size_t n = split3(t, field);
+      if (!seen_row && is_header(field, n)) {
+        for (size_t k = 0; k < 3; k++)
+          if (k >= n || strcmp(field[k], column_names[k]) != 0)
+            return fail(err, CATANA_EINVAL, "%s: line %zu, column %zu: "
+                        "header '%s', expected '%s' (the columns are "
+                        "span,dropper,height_mm, then any others)",
+                        rd->path, lineno, k + 1, k < n ? field[k] : "",
+                        column_names[k]);
+      } else if (n < 3) {
+        return fail(err, CATANA_EINVAL, "%s: line %zu: %zu column%s, expected "
+                    "at least 3 (span,dropper,height_mm)", rd->path, lineno, n,
+                    n == 1 ? "" : "s");
+      } else {
+        int st = add_row(rd, lineno, field, err);
+        if (st)
+          return st;
+      }
+      seen_row = 1;
+    }
+    line = nl ? nl + 1 : NULL;
+  }
+  if (rd->out->count == 0)
+    return fail(err, CATANA_EINVAL, "%s: no survey rows (span,dropper,height_mm)",
+                rd->path);
+  return CATANA_OK;
+}
+
+int catana_survey_read(const char *path, const catana_section *s,
+                       catana_survey_file *out, catana_error *err) {
+  memset(out, 0, sizeof *out);
+  size_t nd = 0;
+  for (size_t k = 0; k < s->span_count; k++)
+    nd += s->spans[k].dropper_count;
+  char *text = NULL;
+  int st = read_all(path, &text, err);
+  if (st)
+    return st;
+  reader rd = {path, s, calloc(nd + 1, sizeof(size_t)), out};
+  out->span = malloc((nd + 1) * sizeof(size_t));
+  out->dropper = malloc((nd + 1) * sizeof(size_t));
+  out->global = malloc((nd + 1) * sizeof(size_t));
+  out->height_mm = malloc((nd + 1) * sizeof(double));
+  out->line = malloc((nd + 1) * sizeof(size_t));
+  if (!rd.first || !out->span || !out->dropper || !out->global ||
+      !out->height_mm || !out->line)
+    st = fail(err, CATANA_ENOMEM, "%s: out of memory", path);
+  else
+    st = parse(&rd, text, err);
+  free(rd.first);
+  free(text);
+  if (st)
+    catana_survey_file_free(out);
+  return st;
+}
