@@ -120,10 +120,12 @@ static void print_text(catana_cli_text *t, const adjust_run *a) {
                          a->survey_path, r->measured_count, nd);
   if (r->minimum_norm)
     catana_cli_text_printf(
-        t, "incomplete survey: it does not determine every dropper length; "
-           "the estimate is the minimum-norm least-squares answer (the "
-           "smallest length errors that explain the survey), and %zu "
-           "dropper%s not determined by it (list below)\n",
+        t, "%s: it does not determine every dropper length; the estimate is "
+           "the minimum-norm least-squares answer (the smallest length errors "
+           "that explain the survey), and %zu dropper%s not determined by it "
+           "(list below)\n",
+        r->measured_count < nd ? "incomplete survey"
+                               : "droppers slack or unloaded at the estimate",
         r->undetermined_count, r->undetermined_count == 1 ? " is" : "s are");
   else if (!r->complete)
     catana_cli_text_printf(t, "%zu dropper%s not determined (list below)\n",
