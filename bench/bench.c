@@ -10,6 +10,7 @@
 
 #include <catana/catana.h>
 
+#include "maintenance.h"
 #include "seed_case.h"
 
 typedef int (*bench_fn)(void *arg);
@@ -200,5 +201,5 @@ int main(int argc, char **argv) {
            t * 1e6 / (double)counts[i]);
     section_arg_free(&sa);
   }
-  return 0;
+  return bench_maintenance(quick);
 }
