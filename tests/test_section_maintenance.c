@@ -183,6 +183,36 @@ static void sensitivity_should_be_the_reciprocal_dropper_force(void **state) {
   catana_section_design_free(d);
 }
 
+/* String limit (EI -> 0), rigid supports: the dropper forces are internal,
+ * so w = T_c y_c + T_m y_m obeys (T_c y_c + T_m y_m)'' = total weight and
+ * does not depend on the lengths, while y_m - y_c = L at every taut
+ * dropper.  Hence d y_c(k) / d L_j = -T_m / (T_c + T_m) for k = j and 0
+ * for every other dropper: a dropper lengthened by 8 mm lowers the wire
+ * under it by 3.4 mm and leaves the other dropper points where they are. */
+static void sensitivity_should_reach_the_two_string_limit(void **state) {
+  (void)state;
+  section_case c;
+  memset(&c, 0, sizeof c);
+  catana_steady_arm sa = {CATANA_STEADY_ARM_RIGID, 0.0, 0.0};
+  c.sec = seed_section(c.spans, c.supports, 3, sa);
+  c.sec.contact_wire.bending_stiffness_Nm2 = 1e-3;
+  c.sec.messenger_wire.bending_stiffness_Nm2 = 1e-3;
+  catana_section_design *d = design_ok(&c.sec);
+  catana_length_sensitivity *s = sens_ok(d, NULL);
+  size_t nd = s->dropper_count;
+  double Tc = c.sec.contact_wire.tension_N, Tm = c.sec.messenger_wire.tension_N;
+  double worst = 0.0;
+  for (size_t k = 0; k < nd; k++)
+    for (size_t j = 0; j < nd; j++) {
+      double want = k == j ? -Tm / (Tc + Tm) : 0.0;
+      worst = fmax(worst, fabs(s->dydL[k * nd + j] - want));
+    }
+  if (!(worst < 1e-4))
+    fail_msg("two-string limit: max |dydL - closed form| %.3g", worst);
+  catana_length_sensitivity_free(s);
+  catana_section_design_free(d);
+}
+
 /* ---- adjustment ------------------------------------------------------- */
 
 static catana_adjust_result *adjust_ok(const catana_section_design *d,
@@ -523,6 +553,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(sensitivity_should_match_finite_differences),
       cmocka_unit_test(sensitivity_should_be_the_reciprocal_dropper_force),
+      cmocka_unit_test(sensitivity_should_reach_the_two_string_limit),
       cmocka_unit_test(full_survey_should_give_the_length_errors_back),
       cmocka_unit_test(small_changes_should_be_dropped_and_the_rest_resolved),
       cmocka_unit_test(incomplete_survey_should_give_the_minimum_norm_answer),
