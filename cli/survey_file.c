@@ -118,11 +118,10 @@ static int whole_number(const char *s, size_t *out) {
   return 1;
 }
 
-static int is_header(char *const field[3], size_t n) {
-  size_t v;
-  return n >= 1 && !whole_number(field[0], &v) &&
-         (field[0][0] < '0' || field[0][0] > '9') && field[0][0] != '-' &&
-         field[0][0] != '+';
+/* A first line whose first field does not start like a number. */
+static int is_header(char *const field[3]) {
+  char c = field[0][0];
+  return c != '\0' && (c < '0' || c > '9') && c != '-' && c != '+' && c != '.';
 }
 
 typedef struct {
@@ -186,7 +185,7 @@ static int parse(reader *rd, char *text, catana_error *err) {
     if (*t && *t != '#') {
       char *field[3] = {NULL, NULL, NULL};
       size_t n = split3(t, field);
-      if (!seen_row && is_header(field, n)) {
+      if (!seen_row && is_header(field)) {
         for (size_t k = 0; k < 3; k++)
           if (k >= n || strcmp(field[k], column_names[k]) != 0)
             return fail(err, CATANA_EINVAL, "%s: line %zu, column %zu: "

@@ -206,18 +206,14 @@ int catana_section_tolerance(const catana_section_design *d,
   }
   for (size_t t = 1; t < nt; t++) {
     if (pthread_create(&tid[t], NULL, tol_run, &jobs[t]) != 0)
-      break; /* this thread's share goes to the caller's thread below */
+      break;
     started = t;
   }
-  for (size_t t = started + 1; t < nt; t++) /* threads that did not start */
-    jobs[t].status = -1;
   tol_run(&jobs[0]);
+  for (size_t t = started + 1; t < nt; t++) /* shares of threads that did */
+    tol_run(&jobs[t]);                      /* not start: done here */
   for (size_t t = 1; t <= started; t++)
     pthread_join(tid[t], NULL);
-  for (size_t t = started + 1; t < nt; t++) { /* their samples, here */
-    jobs[t].status = CATANA_OK;
-    tol_run(&jobs[t]);
-  }
   for (size_t t = 0; t < nt; t++) {
     if (jobs[t].status) {
       st = jobs[t].status;
