@@ -17,6 +17,8 @@
 #define SURVEY_MAX_DEVIATION_MM 250.0
 /* An estimated length error beyond this is flagged as an outlier. */
 #define OUTLIER_ERROR_MM 50.0
+/* A fit residual beyond this: the survey is not explained by lengths. */
+#define FIT_WARN_MM 1.0
 
 const catana_cli_command_text catana_cli_adjust_text = {
     "adjust",
@@ -49,7 +51,8 @@ const catana_cli_command_text catana_cli_adjust_text = {
     "  -h, --help        this help\n"
     "\n"
     "An estimated length error above 50 mm is flagged as an outlier with a\n"
-    "warning (check that survey row).\n"
+    "warning (check that survey row); so is a height that no dropper lengths\n"
+    "explain (fit residual above 1 mm: the droppers would have to push).\n"
     "\n"
     "exit status: 0 success (warnings go to stderr), 1 numerical failure,\n"
     "2 bad case file, survey or option.\n"};
@@ -218,6 +221,8 @@ static cJSON *result_json(const adjust_run *a, int *ok) {
   catana_cli_json_number(o, "installed_max_deviation_mm",
                          r->installed_max_deviation_m * 1e3, ok);
   catana_cli_json_number(o, "min_change_mm", a->min_change_mm, ok);
+  catana_cli_json_number(o, "iterations", (double)r->iterations, ok);
+  catana_cli_json_bool(o, "converged", r->converged, ok);
   cJSON *un = catana_cli_json_add(o, "undetermined", cJSON_CreateArray(), ok);
   cJSON *ol = catana_cli_json_add(o, "outliers", cJSON_CreateArray(), ok);
   cJSON *ds = catana_cli_json_add(o, "droppers", cJSON_CreateArray(), ok);
@@ -322,6 +327,23 @@ static int write_csv(const char *dir, const adjust_run *a) {
 
 static void print_warnings(const adjust_run *a) {
   const catana_adjust_result *r = a->r;
+  if (r->fit_residual_max_m > FIT_WARN_MM * 1e-3) {
+    size_t worst = 0;
+    for (size_t i = 1; i < r->measured_count; i++)
+      if (fabs(r->fit_residual_m[i]) > fabs(r->fit_residual_m[worst]))
+        worst = i;
+    fprintf(stderr, "catana: warning: adjust: %s: line %zu: span %zu, dropper "
+                    "%zu: no dropper lengths explain this height (fit residual "
+                    "%+.1f mm, droppers cannot push): check that row\n",
+            a->survey_path, a->sv->line[worst], a->sv->span[worst],
+            a->sv->dropper[worst], r->fit_residual_m[worst] * 1e3);
+  }
+  if (!r->converged)
+    fprintf(stderr, "catana: warning: adjust: %s: the estimate did not settle "
+                    "in %zu Gauss-Newton steps (droppers changing between "
+                    "slack and taut); the fit residual says how well it "
+                    "explains the survey\n",
+            a->survey_path, r->iterations);
   for (size_t j = 0; j < r->dropper_count; j++) {
     if (!r->outlier[j])
       continue;

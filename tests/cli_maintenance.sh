@@ -78,6 +78,11 @@ ok o adjust --measured "$tmp/outlier.csv" --json
 grep -q "line 23: span 3, dropper 4: estimated length error .* an outlier" "$tmp/o.err" ||
   fail "outlier: no warning naming line 23: $(cat "$tmp/o.err")"
 grep -q '"line":	23' "$tmp/o.out" || fail "outlier: not in the JSON outliers"
+# raising one point by 100 mm needs its neighbours to push: not explained
+grep -q "line 23: span 3, dropper 4: no dropper lengths explain this height" "$tmp/o.err" ||
+  fail "outlier: no fit-residual warning naming line 23: $(cat "$tmp/o.err")"
+grep -q "no dropper lengths explain" "$tmp/r.err" && fail "raised wire: a fit-residual warning"
+has r '"converged":	true'
 
 # ---- survey errors: file, line, column, value; exit 2 ----------------------
 bad() { # NAME SED-SCRIPT FRAGMENT

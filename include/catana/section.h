@@ -333,6 +333,7 @@ typedef struct {
   double predicted_max_deviation_m; /* over every row */
   double installed_max_deviation_m;
   size_t iterations; /* Gauss-Newton steps of the estimate */
+  int converged;     /* the estimate's step or residual fell below 1e-10 m */
 } catana_adjust_result;
 
 int catana_section_adjust(const catana_section_design *d,

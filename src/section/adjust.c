@@ -172,30 +172,76 @@ static double max_abs(const double *v, size_t n) {
   return m;
 }
 
-/* Step 1: the length errors r->error_m from the survey. */
+/* Residual measured - model of the survey rows in b, its 2-norm. */
+static double residual(const catana_survey *sv,
+                       const catana_length_sensitivity *s, double *b) {
+  double ss = 0.0;
+  for (size_t i = 0; i < sv->count; i++) {
+    b[i] = sv->height_m[i] - s->height_m[sv->dropper[i]];
+    ss += b[i] * b[i];
+  }
+  return sqrt(ss);
+}
+
+/* Step 1: the length errors r->error_m from the survey.  Gauss-Newton with
+ * step halving: a full step that does not lower the residual (a dropper
+ * changing between slack and taut) is halved up to 8 times. */
 static int estimate(const catana_section_design *d, const catana_survey *sv,
                     double rcond, catana_adjust_result *r, double *A,
                     double *b, double *de, catana_error *err) {
   size_t nd = r->dropper_count, m = sv->count;
-  catana_length_sensitivity *s = NULL;
+  catana_length_sensitivity *s = NULL, *trial = NULL;
   lsq_info info = {0, 0.0};
-  int st;
-  for (size_t it = 0;; it++) {
-    if ((st = evaluate(d, r->error_m, &s, err)))
-      break;
-    for (size_t i = 0; i < m; i++) {
-      b[i] = sv->height_m[i] - s->height_m[sv->dropper[i]];
+  double *et = malloc((nd + m + 1) * sizeof *et);
+  if (!et)
+    return catana_fail(err, CATANA_ENOMEM, "out of memory for the estimate");
+  double *bt = et + nd;
+  int st = evaluate(d, r->error_m, &s, err);
+  double rho = st ? 0.0 : residual(sv, s, b);
+  for (size_t it = 0; !st; it++) {
+    for (size_t i = 0; i < m; i++)
       memcpy(A + i * nd, s->dydL + sv->dropper[i] * nd, nd * sizeof *A);
-    }
     if ((st = lstsq(A, m, nd, b, rcond, de, r->resolution, &info, err)))
       break;
-    if (max_abs(b, m) <= ADJUST_TOL_M || max_abs(de, nd) <= ADJUST_TOL_M ||
-        it == ADJUST_MAX_ITER)
+    if (max_abs(b, m) <= ADJUST_TOL_M || max_abs(de, nd) <= ADJUST_TOL_M) {
+      r->converged = 1;
       break;
-    for (size_t j = 0; j < nd; j++)
-      r->error_m[j] += de[j];
+    }
+    if (it == ADJUST_MAX_ITER)
+      break;
+    double alpha = 1.0;
+    for (int k = 0;; k++, alpha *= 0.5) {
+      for (size_t j = 0; j < nd; j++)
+        et[j] = r->error_m[j] + alpha * de[j];
+      catana_error terr;
+      int ts = evaluate(d, et, &trial, &terr);
+      if (ts && ts != CATANA_EINVAL) { /* not a length <= 0: a failure */
+        st = ts;
+        if (err)
+          *err = terr;
+        break;
+      }
+      double rt = ts ? INFINITY : residual(sv, trial, bt);
+      if (rt < rho || k == 8) {
+        if (ts) { /* every trial leaves a length <= 0 */
+          st = ts;
+          if (err)
+            *err = terr;
+          break;
+        }
+        memcpy(r->error_m, et, nd * sizeof *et);
+        memcpy(b, bt, m * sizeof *b);
+        rho = rt;
+        catana_length_sensitivity_free(s);
+        s = trial;
+        trial = NULL;
+        break;
+      }
+    }
     r->iterations++;
   }
+  free(et);
+  catana_length_sensitivity_free(trial);
   if (!st) {
     double ss = 0.0;
     for (size_t i = 0; i < m; i++) {
