@@ -213,6 +213,29 @@ static void sensitivity_should_reach_the_two_string_limit(void **state) {
   catana_section_design_free(d);
 }
 
+static void bad_length_change_should_be_refused(void **state) {
+  (void)state;
+  section_case c;
+  seed_case_flexible(&c, 1);
+  catana_section_design *d = design_ok(&c.sec);
+  double dL[9] = {0};
+  dL[4] = -5.0; /* longer than the dropper */
+  catana_section_load ld;
+  memset(&ld, 0, sizeof ld);
+  ld.dropper_length_change_m = dL;
+  catana_section_state *st = NULL;
+  catana_length_sensitivity *s = NULL;
+  catana_error err = {{0}};
+  assert_int_equal(catana_section_analyse(d, &ld, &st, &err), CATANA_EINVAL);
+  assert_non_null(strstr(err.message, "load.dropper_length_change_m[4]"));
+  dL[4] = NAN;
+  assert_int_equal(catana_section_length_sensitivity(d, &ld, &s, &err),
+                   CATANA_EINVAL);
+  assert_null(st);
+  assert_null(s);
+  catana_section_design_free(d);
+}
+
 /* ---- adjustment ------------------------------------------------------- */
 
 static catana_adjust_result *adjust_ok(const catana_section_design *d,
@@ -554,6 +577,7 @@ int main(void) {
       cmocka_unit_test(sensitivity_should_match_finite_differences),
       cmocka_unit_test(sensitivity_should_be_the_reciprocal_dropper_force),
       cmocka_unit_test(sensitivity_should_reach_the_two_string_limit),
+      cmocka_unit_test(bad_length_change_should_be_refused),
       cmocka_unit_test(full_survey_should_give_the_length_errors_back),
       cmocka_unit_test(small_changes_should_be_dropped_and_the_rest_resolved),
       cmocka_unit_test(incomplete_survey_should_give_the_minimum_norm_answer),
