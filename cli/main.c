@@ -33,10 +33,9 @@ static const char help[] =
     "  help [COMMAND]\n"
     "\n"
     "Without CASE.json a command runs the seed benchmark (the paper's 55 m\n"
-    "span) with a rigid and with a flexible steady arm (design, elasticity,\n"
-    "tension, adjust, tolerance: over 10 spans, flexible steady arms).\n"
-    "'catana COMMAND --help' lists a command's options; docs/cli.md describes\n"
-    "the case file.\n"
+    "span) with a rigid and with a flexible steady arm (design, elasticity\n"
+    "and tension: over 10 spans, flexible steady arms).  'catana COMMAND\n"
+    "--help' lists a command's options; docs/cli.md describes the case file.\n"
     "\n"
     "exit status: 0 success, 1 numerical failure, 2 bad input (case file,\n"
     "key, value or option).\n";
