@@ -15,6 +15,7 @@
 
 #include <catana/catana.h>
 
+#include "maintenance.h"
 #include "seed_case.h"
 
 typedef int (*bench_fn)(void *arg);
@@ -369,5 +370,5 @@ int main(int argc, char **argv) {
     section_arg_free(&se);
   }
   thermal_rows(quick, samples, target);
-  return 0;
+  return bench_maintenance(quick);
 }

@@ -14,6 +14,8 @@ int catana_cli_tension(int argc, char **argv);
 int catana_cli_analyse(int argc, char **argv);
 int catana_cli_thermal(int argc, char **argv);
 int catana_cli_install_table(int argc, char **argv);
+int catana_cli_adjust(int argc, char **argv);
+int catana_cli_tolerance(int argc, char **argv);
 
 extern const catana_cli_command_text catana_cli_droppers_text;
 extern const catana_cli_command_text catana_cli_modes_text;
@@ -24,5 +26,7 @@ extern const catana_cli_command_text catana_cli_tension_text;
 extern const catana_cli_command_text catana_cli_analyse_text;
 extern const catana_cli_command_text catana_cli_thermal_text;
 extern const catana_cli_command_text catana_cli_install_table_text;
+extern const catana_cli_command_text catana_cli_adjust_text;
+extern const catana_cli_command_text catana_cli_tolerance_text;
 
 #endif

@@ -33,6 +33,8 @@ static const char help[] =
     "  thermal       tensions, counterweight and sag over a temperature history\n"
     "  install-table counterweight heights and tensions by installation\n"
     "                temperature\n"
+    "  adjust        dropper length changes from a survey of wire heights\n"
+    "  tolerance     wire height spread from random dropper cut errors\n"
     "  help [COMMAND]\n"
     "\n"
     "Without CASE.json a command runs the seed benchmark (the paper's 55 m\n"
@@ -59,6 +61,8 @@ static const command commands[] = {
     {"analyse", catana_cli_analyse, &catana_cli_analyse_text},
     {"thermal", catana_cli_thermal, &catana_cli_thermal_text},
     {"install-table", catana_cli_install_table, &catana_cli_install_table_text},
+    {"adjust", catana_cli_adjust, &catana_cli_adjust_text},
+    {"tolerance", catana_cli_tolerance, &catana_cli_tolerance_text},
 };
 #define COMMAND_COUNT (sizeof commands / sizeof commands[0])
 
