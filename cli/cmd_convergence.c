@@ -8,11 +8,15 @@
 #include <string.h>
 
 #include "commands.h"
+#include "convergence_study.h"
+#include "plot.h"
+#include "plots.h"
+#include "progress.h"
 #include "solve.h"
 
 const catana_cli_command_text catana_cli_convergence_text = {
-    "convergence", "usage: catana convergence [CASE.json] [--json]",
-    "usage: catana convergence [CASE.json] [--json]\n"
+    "convergence", "usage: catana convergence [CASE.json] [--json] [--svg FILE]",
+    "usage: catana convergence [CASE.json] [--json] [--svg FILE]\n"
     "\n"
     "Dropper forces by the modal method with N = 7, 15, 50, 100, 200 and 400\n"
     "modes per wire, against the exact solution: the largest error in N and\n"
@@ -23,28 +27,17 @@ const catana_cli_command_text catana_cli_convergence_text = {
     "\n"
     "options:\n"
     "  --json            print JSON (an array of two objects for the default)\n"
+    "  --svg FILE        also write a figure of the errors against the number\n"
+    "                    of modes (both axes logarithmic)\n"
     "  -h, --help        this help\n"
     "\n"
     "exit status: 0 success, 1 numerical failure, 2 bad case file or "
     "option.\n"};
 
-static const size_t mode_counts[] = {7, 15, 50, 100, 200, 400};
-#define RUNS (sizeof mode_counts / sizeof mode_counts[0])
-
-typedef struct {
-  size_t modes;
-  int singular;
-  char reason[160]; /* singular rows */
-  double max_error_N;
-  double max_error_percent;
-  double first_error_N; /* F_modal - F_exact at dropper 1 */
-} modal_run;
-
-typedef struct {
-  const catana_case *c;
-  double first_exact_N;
-  modal_run runs[RUNS];
-} study;
+const size_t catana_cli_convergence_modes[CATANA_CLI_CONVERGENCE_RUNS] = {
+    7, 15, 50, 100, 200, 400};
+typedef catana_cli_modal_run modal_run;
+typedef catana_cli_convergence_result study;
 
 static void compare(const catana_design_result *exact,
                     const catana_design_result *modal, modal_run *m) {
@@ -68,22 +61,26 @@ static void compare(const catana_design_result *exact,
   m->first_error_N = modal->force_N[0] - exact->force_N[0];
 }
 
-static int run_study(const catana_case *c, study *s) {
+int catana_cli_convergence_study(const char *command, const catana_case *c,
+                                 int progress, study *s) {
   catana_design_input in;
   catana_case_design_input(c, &in);
   in.method = CATANA_METHOD_EXACT;
   catana_design_result *exact = NULL;
-  int st = catana_cli_solve("convergence", c, &in, &exact);
+  int st = catana_cli_solve(command, c, &in, &exact);
   if (st)
     return st;
   s->c = c;
   s->first_exact_N = exact->force_N[0];
-  for (size_t k = 0; k < RUNS && !st; ++k) {
+  for (size_t k = 0; k < CATANA_CLI_CONVERGENCE_RUNS && !st; ++k) {
     modal_run *m = &s->runs[k];
     memset(m, 0, sizeof *m);
-    m->modes = mode_counts[k];
+    if (progress)
+      catana_cli_progress(command, "%s: modal method, %zu modes (run %zu of %zu)",
+                          c->name, catana_cli_convergence_modes[k], k + 1, (size_t)CATANA_CLI_CONVERGENCE_RUNS);
+    m->modes = catana_cli_convergence_modes[k];
     in.method = CATANA_METHOD_MODAL;
-    in.modes = mode_counts[k];
+    in.modes = catana_cli_convergence_modes[k];
     catana_design_result *modal = NULL;
     catana_error err = {{0}};
     int ms = catana_design_solve(&in, &modal, &err);
@@ -95,19 +92,19 @@ static int run_study(const catana_case *c, study *s) {
       else
         snprintf(m->reason, sizeof m->reason, "%.150s", err.message);
     } else if (ms) {
-      st = catana_cli_library_error("convergence", c, ms, &err);
+      st = catana_cli_library_error(command, c, ms, &err);
     } else {
       char what[96];
       if (modal->dropper_count != in.dropper_count) {
-        catana_cli_error("convergence: %s: %s: %zu modes: wrong dropper "
+        catana_cli_error("%s: %s: %s: %zu modes: wrong dropper "
                          "count in the result (numerical failure)",
-                         c->source, c->name, in.modes);
+                         command, c->source, c->name, in.modes);
         st = CATANA_EXIT_FAILURE;
       } else if (catana_cli_result_nonfinite(modal, what, sizeof what)) {
-        catana_cli_error("convergence: %s: %s: %zu modes: the solver "
+        catana_cli_error("%s: %s: %s: %zu modes: the solver "
                          "returned a non-finite value for %s (numerical "
                          "failure)",
-                         c->source, c->name, in.modes, what);
+                         command, c->source, c->name, in.modes, what);
         st = CATANA_EXIT_FAILURE;
       } else {
         compare(exact, modal, m);
@@ -116,6 +113,8 @@ static int run_study(const catana_case *c, study *s) {
     catana_design_result_free(modal);
   }
   catana_design_result_free(exact);
+  if (progress)
+    catana_cli_progress_done();
   return st;
 }
 
@@ -128,7 +127,7 @@ static void print_text(catana_cli_text *t, const study *s) {
   catana_cli_text_printf(t, "  modes   max error (N)   max error (%%)   "
                             "first dropper error (N)\n");
   const modal_run *first = NULL, *last = NULL;
-  for (size_t k = 0; k < RUNS; ++k) {
+  for (size_t k = 0; k < CATANA_CLI_CONVERGENCE_RUNS; ++k) {
     const modal_run *m = &s->runs[k];
     if (m->singular) {
       catana_cli_text_printf(t, "%7zu   singular: %s\n", m->modes, m->reason);
@@ -170,7 +169,7 @@ static cJSON *study_json(const study *s, int *ok) {
                          ok);
   catana_cli_json_number(o, "exact_first_dropper_force_N", s->first_exact_N, ok);
   cJSON *runs = catana_cli_json_add(o, "runs", cJSON_CreateArray(), ok);
-  for (size_t k = 0; runs && k < RUNS; ++k) {
+  for (size_t k = 0; runs && k < CATANA_CLI_CONVERGENCE_RUNS; ++k) {
     const modal_run *m = &s->runs[k];
     cJSON *r = catana_cli_json_add(runs, NULL, cJSON_CreateObject(), ok);
     catana_cli_json_number(r, "modes", (double)m->modes, ok);
@@ -192,7 +191,7 @@ static cJSON *study_json(const study *s, int *ok) {
 
 static int all_finite(const study *s, size_t n) {
   for (size_t i = 0; i < n; ++i)
-    for (size_t k = 0; k < RUNS; ++k) {
+    for (size_t k = 0; k < CATANA_CLI_CONVERGENCE_RUNS; ++k) {
       const modal_run *m = &s[i].runs[k];
       double v[3] = {m->max_error_N, m->max_error_percent, m->first_error_N};
       if (!catana_cli_all_finite(v, 3))
@@ -203,9 +202,10 @@ static int all_finite(const study *s, size_t n) {
 
 int catana_cli_convergence(int argc, char **argv) {
   const catana_cli_command_text *text = &catana_cli_convergence_text;
-  catana_cli_option opts[] = {{"--json", NULL, 0, NULL}};
+  catana_cli_option opts[] = {{"--json", NULL, 0, NULL},
+                              {"--svg", "FILE", 0, NULL}};
   const char *path = NULL;
-  int st = catana_cli_parse_options(text, argc, argv, opts, 1, &path);
+  int st = catana_cli_parse_options(text, argc, argv, opts, 2, &path);
   if (st >= 0)
     return st;
   catana_cli_cases cases;
@@ -215,7 +215,8 @@ int catana_cli_convergence(int argc, char **argv) {
   study studies[CATANA_CLI_MAX_CASES];
   memset(studies, 0, sizeof studies);
   for (size_t i = 0; i < cases.count && !st; ++i)
-    st = run_study(cases.cases[i], &studies[i]);
+    st = catana_cli_convergence_study("convergence", cases.cases[i], 1,
+                                      &studies[i]);
   if (!st && !all_finite(studies, cases.count)) {
     catana_cli_error("convergence: a non-finite error (numerical failure)");
     st = CATANA_EXIT_FAILURE;
@@ -244,6 +245,17 @@ int catana_cli_convergence(int argc, char **argv) {
                        "output");
       st = CATANA_EXIT_FAILURE;
     }
+  }
+  if (!st && opts[1].given) {
+    catana_cli_text svg = {0};
+    char message[CATANA_ERROR_MESSAGE_SIZE];
+    if (catana_cli_plot_convergence(studies, cases.count, 1, &svg, message)) {
+      catana_cli_error("convergence: --svg: %s", message);
+      st = CATANA_EXIT_FAILURE;
+    } else {
+      st = catana_plot_write_file("convergence", opts[1].value, &svg);
+    }
+    catana_cli_text_free(&svg);
   }
   if (!st)
     st = catana_cli_text_write(&out, stdout);

@@ -7,12 +7,14 @@
 #include <string.h>
 
 #include "commands.h"
+#include "plot.h"
+#include "plots.h"
 #include "section_run.h"
 
 const catana_cli_command_text catana_cli_design_text = {
     "design",
-    "usage: catana design [CASE.json] [--json] [--csv DIR]",
-    "usage: catana design [CASE.json] [--json] [--csv DIR]\n"
+    "usage: catana design [CASE.json] [--json] [--csv DIR] [--svg FILE]",
+    "usage: catana design [CASE.json] [--json] [--csv DIR] [--svg FILE]\n"
     "\n"
     "Form-finding of a tensioning section (the coupled multi-span model):\n"
     "per span and dropper the force that puts the contact wire on its\n"
@@ -26,6 +28,9 @@ const catana_cli_command_text catana_cli_design_text = {
     "options:\n"
     "  --json            print JSON\n"
     "  --csv DIR         also write DIR/design.csv (one row per dropper)\n"
+    "  --svg FILE        also write a figure: elevation of both wires with\n"
+    "                    the droppers, contact wire against the target,\n"
+    "                    dropper forces\n"
     "  -h, --help        this help\n"
     "\n"
     "A dropper that would have to push is flagged 'compressed' with a\n"
@@ -262,9 +267,10 @@ static int write_csv(const char *dir, const catana_cli_section *u) {
 int catana_cli_design(int argc, char **argv) {
   const catana_cli_command_text *text = &catana_cli_design_text;
   catana_cli_option opts[] = {{"--json", NULL, 0, NULL},
-                              {"--csv", "DIR", 0, NULL}};
+                              {"--csv", "DIR", 0, NULL},
+                              {"--svg", "FILE", 0, NULL}};
   const char *path = NULL;
-  int st = catana_cli_parse_options(text, argc, argv, opts, 2, &path);
+  int st = catana_cli_parse_options(text, argc, argv, opts, 3, &path);
   if (st >= 0)
     return st;
   catana_cli_section u;
@@ -290,8 +296,19 @@ int catana_cli_design(int argc, char **argv) {
       st = CATANA_EXIT_FAILURE;
     }
   }
+  catana_cli_text svg = {0};
+  if (!st && opts[2].given) {
+    char message[CATANA_ERROR_MESSAGE_SIZE];
+    if (catana_cli_plot_design(&u, 1, &svg, message)) {
+      catana_cli_error("design: --svg: %s", message);
+      st = CATANA_EXIT_FAILURE;
+    }
+  }
   if (!st && opts[1].given)
     st = write_csv(opts[1].value, &u);
+  if (!st && opts[2].given)
+    st = catana_plot_write_file("design", opts[2].value, &svg);
+  catana_cli_text_free(&svg);
   if (!st) {
     const cJSON *w;
     cJSON_ArrayForEach(w, warnings)

@@ -9,14 +9,16 @@
 
 #include "commands.h"
 #include "default_case.h"
+#include "plot.h"
+#include "plots.h"
 #include "solve.h"
 
 const catana_cli_command_text catana_cli_droppers_text = {
     "droppers",
     "usage: catana droppers [CASE.json] [--json] [--csv DIR] "
-    "[--method exact|modal] [--modes N]",
+    "[--method exact|modal] [--modes N] [--svg FILE]",
     "usage: catana droppers [CASE.json] [--json] [--csv DIR] "
-    "[--method exact|modal] [--modes N]\n"
+    "[--method exact|modal] [--modes N] [--svg FILE]\n"
     "\n"
     "Dropper forces that put the contact wire on its pre-sag at every\n"
     "dropper, the dropper lengths, the support forces and the wave speeds\n"
@@ -29,6 +31,9 @@ const catana_cli_command_text catana_cli_droppers_text = {
     "                    droppers_rigid.csv and droppers_flexible.csv)\n"
     "  --method M        exact or modal (default: the case's solver.method)\n"
     "  --modes N         modes per wire for the modal method, N >= droppers\n"
+    "  --svg FILE        also write a figure: elevation of both wires with\n"
+    "                    the droppers, contact wire against the target,\n"
+    "                    dropper forces\n"
     "  -h, --help        this help\n"
     "\n"
     "exit status: 0 success (warnings go to stderr), 1 numerical failure,\n"
@@ -311,9 +316,10 @@ int catana_cli_droppers(int argc, char **argv) {
   catana_cli_option opts[] = {{"--json", NULL, 0, NULL},
                               {"--csv", "DIR", 0, NULL},
                               {"--method", "exact|modal", 0, NULL},
-                              {"--modes", "N", 0, NULL}};
+                              {"--modes", "N", 0, NULL},
+                              {"--svg", "FILE", 0, NULL}};
   const char *path = NULL;
-  int st = catana_cli_parse_options(text, argc, argv, opts, 4, &path);
+  int st = catana_cli_parse_options(text, argc, argv, opts, 5, &path);
   if (st >= 0)
     return st;
   catana_method method = CATANA_METHOD_EXACT;
@@ -354,8 +360,25 @@ int catana_cli_droppers(int argc, char **argv) {
     catana_cli_error("droppers: out of memory while formatting the output");
     st = CATANA_EXIT_FAILURE;
   }
+  catana_cli_text svg = {0};
+  if (!st && opts[4].given) {
+    const catana_case *cs[CATANA_CLI_MAX_CASES];
+    const catana_design_result *rs[CATANA_CLI_MAX_CASES];
+    for (size_t i = 0; i < cases.count; ++i) {
+      cs[i] = runs[i].c;
+      rs[i] = runs[i].r;
+    }
+    char message[CATANA_ERROR_MESSAGE_SIZE];
+    if (catana_cli_plot_droppers(cs, rs, cases.count, 1, &svg, message)) {
+      catana_cli_error("droppers: --svg: %s", message);
+      st = CATANA_EXIT_FAILURE;
+    }
+  }
   if (!st && opts[1].given)
     st = write_csv(opts[1].value, runs, cases.count, cases.is_default);
+  if (!st && opts[4].given)
+    st = catana_plot_write_file("droppers", opts[4].value, &svg);
+  catana_cli_text_free(&svg);
   if (!st) {
     print_warnings(runs, cases.count);
     st = catana_cli_text_write(&out, stdout);

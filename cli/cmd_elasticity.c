@@ -6,15 +6,18 @@
 #include <string.h>
 
 #include "commands.h"
+#include "plot.h"
+#include "plots.h"
+#include "progress.h"
 #include "section_run.h"
 #include "solve.h"
 
 const catana_cli_command_text catana_cli_elasticity_text = {
     "elasticity",
     "usage: catana elasticity [CASE.json] [--span K] [--force-N F] "
-    "[--step-m S] [--json]",
+    "[--step-m S] [--json] [--svg FILE]",
     "usage: catana elasticity [CASE.json] [--span K] [--force-N F] "
-    "[--step-m S] [--json]\n"
+    "[--step-m S] [--json] [--svg FILE]\n"
     "\n"
     "Static elasticity of the designed section: the contact-wire uplift per\n"
     "newton under a static upward force F at stations along span K (both\n"
@@ -29,6 +32,7 @@ const catana_cli_command_text catana_cli_elasticity_text = {
     "  --force-N F       upward force in N, > 0 (default 100)\n"
     "  --step-m S        station spacing in m, > 0 (default 0.5)\n"
     "  --json            print JSON\n"
+    "  --svg FILE        also write a figure of the elasticity along the span\n"
     "  -h, --help        this help\n"
     "\n"
     "exit status: 0 success, 1 numerical failure, 2 bad case file or option.\n"};
@@ -122,9 +126,10 @@ int catana_cli_elasticity(int argc, char **argv) {
   catana_cli_option opts[] = {{"--span", "K", 0, NULL},
                               {"--force-N", "F", 0, NULL},
                               {"--step-m", "S", 0, NULL},
-                              {"--json", NULL, 0, NULL}};
+                              {"--json", NULL, 0, NULL},
+                              {"--svg", "FILE", 0, NULL}};
   const char *path = NULL;
-  int st = catana_cli_parse_options(text, argc, argv, opts, 4, &path);
+  int st = catana_cli_parse_options(text, argc, argv, opts, 5, &path);
   if (st >= 0)
     return st;
   double force = 100.0, step = 0.5;
@@ -163,7 +168,11 @@ int catana_cli_elasticity(int argc, char **argv) {
   if (!st) {
     catana_error err = {{0}};
     catana_elasticity_options o = {span - 1, force, step};
+    double l = u.in.section.spans[span - 1].length_m;
+    catana_cli_progress("elasticity", "%s: span %zu, %.0f stations ...",
+                        u.c->name, span, floor(l / step) + 1.0);
     int ls = catana_section_elasticity(u.d, &o, &r, &err);
+    catana_cli_progress_done();
     if (ls)
       st = catana_cli_library_error("elasticity", u.c, ls, &err);
     else if (!r || !result_finite(r)) {
@@ -188,6 +197,17 @@ int catana_cli_elasticity(int argc, char **argv) {
                        "output");
       st = CATANA_EXIT_FAILURE;
     }
+  }
+  if (!st && opts[4].given) {
+    catana_cli_text svg = {0};
+    char message[CATANA_ERROR_MESSAGE_SIZE];
+    if (catana_cli_plot_elasticity(&u, r, 1, &svg, message)) {
+      catana_cli_error("elasticity: --svg: %s", message);
+      st = CATANA_EXIT_FAILURE;
+    } else {
+      st = catana_plot_write_file("elasticity", opts[4].value, &svg);
+    }
+    catana_cli_text_free(&svg);
   }
   if (!st)
     st = catana_cli_text_write(&out, stdout);

@@ -7,13 +7,15 @@
 #include <catana/modes.h>
 
 #include "commands.h"
+#include "plot.h"
+#include "plots.h"
 #include "solve.h"
 
 #define TWO_PI 6.283185307179586
 
 const catana_cli_command_text catana_cli_modes_text = {
-    "modes", "usage: catana modes [CASE.json] [--count N] [--json]",
-    "usage: catana modes [CASE.json] [--count N] [--json]\n"
+    "modes", "usage: catana modes [CASE.json] [--count N] [--json] [--svg FILE]",
+    "usage: catana modes [CASE.json] [--count N] [--json] [--svg FILE]\n"
     "\n"
     "Natural frequencies of the contact wire (its ends set by the steady-arm\n"
     "model) and of the messenger (pinned at its supports), each as a\n"
@@ -24,6 +26,8 @@ const catana_cli_command_text catana_cli_modes_text = {
     "options:\n"
     "  --count N         number of modes per wire, 1 to 100000 (default 10)\n"
     "  --json            print JSON\n"
+    "  --svg FILE        also write a figure of the first (up to 4) mode\n"
+    "                    shapes of both wires\n"
     "  -h, --help        this help\n"
     "\n"
     "exit status: 0 success, 1 numerical failure, 2 bad case file or "
@@ -111,9 +115,10 @@ static int print_json(catana_cli_text *t, const catana_case *c,
 int catana_cli_modes(int argc, char **argv) {
   const catana_cli_command_text *text = &catana_cli_modes_text;
   catana_cli_option opts[] = {{"--count", "N", 0, NULL},
-                              {"--json", NULL, 0, NULL}};
+                              {"--json", NULL, 0, NULL},
+                              {"--svg", "FILE", 0, NULL}};
   const char *path = NULL;
-  int st = catana_cli_parse_options(text, argc, argv, opts, 2, &path);
+  int st = catana_cli_parse_options(text, argc, argv, opts, 3, &path);
   if (st >= 0)
     return st;
   size_t count = 10;
@@ -141,6 +146,18 @@ int catana_cli_modes(int argc, char **argv) {
       catana_cli_error("modes: out of memory while formatting the output");
       st = CATANA_EXIT_FAILURE;
     }
+  }
+  if (!st && opts[2].given) {
+    catana_cli_text svg = {0};
+    char message[CATANA_ERROR_MESSAGE_SIZE];
+    if (catana_cli_plot_modes(c, w[0].modes, w[1].modes, count, 1, &svg,
+                              message)) {
+      catana_cli_error("modes: --svg: %s", message);
+      st = CATANA_EXIT_FAILURE;
+    } else {
+      st = catana_plot_write_file("modes", opts[2].value, &svg);
+    }
+    catana_cli_text_free(&svg);
   }
   if (!st)
     st = catana_cli_text_write(&out, stdout);

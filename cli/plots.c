@@ -1,0 +1,447 @@
+/* catana CLI: the commands' figures (see plots.h). */
+#include "plots.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "plot.h"
+
+#define TWO_PI 6.283185307179586
+#define SAMPLE_STEP_M 0.25 /* wire shapes are drawn from samples this close */
+
+static int out_of_memory(char *message) {
+  snprintf(message, CATANA_ERROR_MESSAGE_SIZE, "plot: out of memory");
+  return -1;
+}
+
+/* Render and free. */
+static int finish(catana_plot *p, int standalone, catana_cli_text *out,
+                  char *message) {
+  if (!p)
+    return out_of_memory(message);
+  int rc = catana_plot_render(p, standalone, out, message);
+  catana_plot_free(p);
+  return rc;
+}
+
+/* Sample points over [a, b] at most SAMPLE_STEP_M apart, both ends
+ * included, appended to x from index *n. */
+static size_t samples_over(double a, double b) {
+  double n = ceil((b - a) / SAMPLE_STEP_M);
+  return (size_t)(n < 1.0 ? 1.0 : n) + 1;
+}
+
+static void fill_samples(double a, double b, size_t n, double *x) {
+  for (size_t i = 0; i < n; ++i)
+    x[i] = i + 1 == n ? b : a + (b - a) * (double)i / (double)(n - 1);
+}
+
+/* The three panels of droppers and design: 0 elevation (m), 1 contact wire
+ * against the target (mm), 2 dropper forces (N). */
+static catana_plot *elevation_plot(const char *title, const char *subtitle) {
+  catana_plot *p = catana_plot_alloc(title, 3);
+  if (!p)
+    return NULL;
+  catana_plot_set_subtitle(p, subtitle);
+  catana_plot_set_x_axis(p, "distance along the track", "m", CATANA_PLOT_LINEAR);
+  catana_plot_set_panel_title(p, 0, "elevation of both wires and the droppers");
+  catana_plot_show_exaggeration(p, 0);
+  catana_plot_set_y_axis(p, 0, "height", "m", CATANA_PLOT_LINEAR);
+  catana_plot_set_panel_title(p, 1, "contact wire against its target (pre-sag)");
+  catana_plot_set_y_axis(p, 1, "contact-wire height", "mm", CATANA_PLOT_LINEAR);
+  catana_plot_set_panel_height(p, 1, 170.0);
+  catana_plot_set_panel_title(p, 2, "dropper forces (up on the contact wire)");
+  catana_plot_set_y_axis(p, 2, "force", "N", CATANA_PLOT_LINEAR);
+  catana_plot_set_panel_height(p, 2, 150.0);
+  return p;
+}
+
+/* ---- droppers ------------------------------------------------------------ */
+
+int catana_cli_plot_droppers(const catana_case *const *cases,
+                             const catana_design_result *const *results,
+                             size_t count, int standalone,
+                             catana_cli_text *out, char *message) {
+  if (count == 0)
+    return out_of_memory(message);
+  const catana_case *c0 = cases[0];
+  const catana_design_result *r0 = results[0];
+  double l = c0->span_length_m;
+  size_t n = samples_over(0.0, l);
+  size_t nd = r0->dropper_count;
+  double *buf = malloc((4 * n + 2 * nd) * sizeof *buf);
+  char title[200], sub[200];
+  snprintf(title, sizeof title, "dropper design: %s", c0->name);
+  snprintf(sub, sizeof sub, "one span of %.2f m, %zu droppers; exact solution "
+                            "unless the case says modal", l, nd);
+  catana_plot *p = buf ? elevation_plot(title, sub) : NULL;
+  if (!p) {
+    free(buf);
+    return out_of_memory(message);
+  }
+  double *x = buf, *ym = buf + n, *yc = buf + 2 * n, *ymm = buf + 3 * n;
+  double *tx = buf + 4 * n, *ty = tx + nd;
+  fill_samples(0.0, l, n, x);
+  for (size_t i = 0; i < n; ++i) {
+    ym[i] = catana_deflection_eval(r0->messenger, x[i], 0);
+    yc[i] = catana_deflection_eval(r0->contact, x[i], 0);
+  }
+  catana_plot_add(p, 0, CATANA_PLOT_LINE, "messenger wire", n, x, ym, NULL);
+  catana_plot_add(p, 0, CATANA_PLOT_LINE, "contact wire", n, x, yc, NULL);
+  catana_plot_add(p, 0, CATANA_PLOT_SEGMENTS, "droppers", nd, r0->position_m,
+                  r0->contact_height_m, r0->messenger_height_m);
+  for (size_t j = 0; j < count; ++j) {
+    char label[160];
+    for (size_t i = 0; i < n; ++i)
+      ymm[i] = 1e3 * catana_deflection_eval(results[j]->contact, x[i], 0);
+    snprintf(label, sizeof label, "contact wire, %s steady arm",
+             catana_case_steady_arm_name(cases[j]->steady_arm.model));
+    catana_plot_add(p, 1, CATANA_PLOT_LINE, label, n, x, ymm, NULL);
+  }
+  for (size_t i = 0; i < nd; ++i) {
+    tx[i] = c0->dropper_position_m[i];
+    ty[i] = -c0->target_sag_mm[i];
+  }
+  int k = catana_plot_add(p, 1, CATANA_PLOT_MARKERS, "target (pre-sag)", nd, tx,
+                          ty, NULL);
+  catana_plot_set_style(p, 1, k, 0);
+  for (size_t j = 0; j < count; ++j) {
+    char label[160];
+    snprintf(label, sizeof label, "%s steady arm",
+             catana_case_steady_arm_name(cases[j]->steady_arm.model));
+    catana_plot_add(p, 2, CATANA_PLOT_BARS, label, results[j]->dropper_count,
+                    results[j]->position_m, results[j]->force_N, NULL);
+  }
+  free(buf);
+  return finish(p, standalone, out, message);
+}
+
+/* ---- design (a section) -------------------------------------------------- */
+
+int catana_cli_plot_design(const catana_cli_section *u, int standalone,
+                           catana_cli_text *out, char *message) {
+  const catana_section *sec = &u->in.section;
+  const catana_section_design_summary *s = &u->sum;
+  catana_error err = {{0}};
+  catana_section_state *state = NULL;
+  int ls = catana_section_analyse(u->d, NULL, &state, &err);
+  if (ls) {
+    snprintf(message, CATANA_ERROR_MESSAGE_SIZE,
+             "the design state for the elevation: %.200s", err.message);
+    return -1;
+  }
+  size_t n = 0;
+  for (size_t k = 0; k < s->span_count; ++k)
+    n += samples_over(0.0, sec->spans[k].length_m);
+  size_t nd = s->dropper_count;
+  double *buf = malloc((4 * n + 6 * nd) * sizeof *buf);
+  char title[200], sub[240];
+  snprintf(title, sizeof title, "section design: %s", u->c->name);
+  snprintf(sub, sizeof sub, "%zu span%s, %.1f m, %zu droppers; steady arm %s",
+           s->span_count, s->span_count == 1 ? "" : "s",
+           catana_section_support_x(sec, s->span_count), nd,
+           catana_case_steady_arm_name(u->c->steady_arm.model));
+  catana_plot *p = buf ? elevation_plot(title, sub) : NULL;
+  if (!p) {
+    free(buf);
+    catana_section_state_free(state);
+    return out_of_memory(message);
+  }
+  double *x = buf, *ym = buf + n, *yc = buf + 2 * n, *ymm = buf + 3 * n;
+  double *dx = buf + 4 * n, *dc = dx + nd, *dm = dc + nd, *ty = dm + nd;
+  double *force = ty + nd;
+  size_t i = 0;
+  /* each span sampled on its own, so the messenger's kinks at the supports
+   * are sample points */
+  for (size_t k = 0; k < s->span_count; ++k) {
+    double x0 = catana_section_support_x(sec, k);
+    size_t m = samples_over(0.0, sec->spans[k].length_m);
+    fill_samples(x0, x0 + sec->spans[k].length_m, m, x + i);
+    i += m;
+  }
+  for (i = 0; i < n; ++i) {
+    ym[i] = catana_section_state_eval(state, CATANA_WIRE_MESSENGER, x[i], 0);
+    yc[i] = catana_section_state_eval(state, CATANA_WIRE_CONTACT, x[i], 0);
+    ymm[i] = 1e3 * yc[i];
+  }
+  size_t j = 0;
+  for (i = 0; i < nd; ++i, ++j) {
+    const catana_section_dropper *d = &s->droppers[i];
+    if (i > 0 && d->span != s->droppers[i - 1].span)
+      j = 0;
+    dx[i] = d->x_m;
+    dc[i] = d->contact_height_m;
+    dm[i] = d->messenger_height_m;
+    ty[i] = 1e3 * u->c->spans[d->span].target_height_m[j];
+    force[i] = d->force_N;
+  }
+  catana_section_state_free(state);
+  catana_plot_add(p, 0, CATANA_PLOT_LINE, "messenger wire", n, x, ym, NULL);
+  catana_plot_add(p, 0, CATANA_PLOT_LINE, "contact wire", n, x, yc, NULL);
+  catana_plot_add(p, 0, CATANA_PLOT_SEGMENTS, "droppers", nd, dx, dc, dm);
+  catana_plot_add(p, 1, CATANA_PLOT_LINE, "contact wire (design state)", n, x,
+                  ymm, NULL);
+  int k = catana_plot_add(p, 1, CATANA_PLOT_MARKERS, "target (pre-sag)", nd,
+                          dx, ty, NULL);
+  catana_plot_set_style(p, 1, k, 1);
+  catana_plot_add(p, 2, CATANA_PLOT_BARS, "dropper force", nd, dx, force, NULL);
+  free(buf);
+  return finish(p, standalone, out, message);
+}
+
+/* ---- elasticity ------------------------------------------------------------ */
+
+int catana_cli_plot_elasticity(const catana_cli_section *u,
+                               const catana_elasticity_result *r,
+                               int standalone, catana_cli_text *out,
+                               char *message) {
+  size_t n = r->station_count;
+  double *buf = malloc(2 * n * sizeof *buf);
+  char title[200], sub[240];
+  snprintf(title, sizeof title, "static elasticity: %s", u->c->name);
+  snprintf(sub, sizeof sub, "span %zu of %zu, upward force %g N; uniformity U "
+                            "= %.1f %% under F, %.1f %% linear",
+           r->span + 1, u->sum.span_count, r->force_N, 100.0 * r->uniformity,
+           100.0 * r->linear_uniformity);
+  catana_plot *p = buf ? catana_plot_alloc(title, 1) : NULL;
+  if (!p) {
+    free(buf);
+    return out_of_memory(message);
+  }
+  catana_plot_set_subtitle(p, sub);
+  catana_plot_set_x_axis(p, "position in the span", "m", CATANA_PLOT_LINEAR);
+  catana_plot_set_y_axis(p, 0, "elasticity", "mm/N", CATANA_PLOT_LINEAR);
+  catana_plot_set_panel_height(p, 0, 240.0);
+  for (size_t i = 0; i < n; ++i) {
+    buf[i] = 1e3 * r->elasticity_m_N[i];
+    buf[n + i] = 1e3 * r->linear_elasticity_m_N[i];
+  }
+  char label[80];
+  snprintf(label, sizeof label, "under F = %g N (droppers may slacken)",
+           r->force_N);
+  catana_plot_add(p, 0, CATANA_PLOT_LINE, label, n, r->x_m, buf, NULL);
+  catana_plot_add(p, 0, CATANA_PLOT_LINE, "linear (small force)", n, r->x_m,
+                  buf + n, NULL);
+  free(buf);
+  return finish(p, standalone, out, message);
+}
+
+/* ---- modes ----------------------------------------------------------------- */
+
+int catana_cli_plot_modes(const catana_case *c, const catana_modes *contact,
+                          const catana_modes *messenger, size_t shapes,
+                          int standalone, catana_cli_text *out,
+                          char *message) {
+  const catana_modes *w[2] = {contact, messenger};
+  const char *names[2] = {"contact wire", "messenger wire"};
+  double l = c->span_length_m;
+  size_t n = 401;
+  double *buf = malloc(2 * n * sizeof *buf);
+  char title[200];
+  snprintf(title, sizeof title, "mode shapes: %s", c->name);
+  catana_plot *p = buf ? catana_plot_alloc(title, 2) : NULL;
+  if (!p) {
+    free(buf);
+    return out_of_memory(message);
+  }
+  catana_plot_set_subtitle(p, "each wire a tensioned beam on its own; shapes "
+                              "normalised to integral of phi^2 = l / 2");
+  catana_plot_set_x_axis(p, "position in the span", "m", CATANA_PLOT_LINEAR);
+  double *x = buf, *y = buf + n;
+  fill_samples(0.0, l, n, x);
+  for (int i = 0; i < 2; ++i) {
+    char pt[80];
+    snprintf(pt, sizeof pt, "%s, first mode shapes", names[i]);
+    catana_plot_set_panel_title(p, (size_t)i, pt);
+    catana_plot_set_y_axis(p, (size_t)i, "shape phi", NULL, CATANA_PLOT_LINEAR);
+    catana_plot_set_panel_height(p, (size_t)i, 160.0);
+    size_t m = catana_modes_count(w[i]);
+    m = m < shapes ? m : shapes;
+    m = m < 4 ? m : 4;
+    for (size_t k = 0; k < m; ++k) {
+      for (size_t s = 0; s < n; ++s)
+        y[s] = catana_modes_shape(w[i], k, x[s], 0);
+      char label[96];
+      snprintf(label, sizeof label, "mode %zu%s, %.3f Hz", k + 1,
+               catana_modes_is_rigid(w[i], k) ? " (rigid)" : "",
+               catana_modes_omega(w[i], k) / TWO_PI);
+      catana_plot_add(p, (size_t)i, CATANA_PLOT_LINE, label, n, x, y, NULL);
+    }
+  }
+  free(buf);
+  return finish(p, standalone, out, message);
+}
+
+/* ---- convergence ---------------------------------------------------------- */
+
+int catana_cli_plot_convergence(const catana_cli_convergence_result *s,
+                                size_t count, int standalone,
+                                catana_cli_text *out, char *message) {
+  catana_plot *p = catana_plot_alloc("modal method against the exact solution",
+                                     1);
+  if (!p)
+    return out_of_memory(message);
+  catana_plot_set_subtitle(p, "largest dropper-force error over the droppers; "
+                              "runs with fewer modes than droppers are "
+                              "singular and left out");
+  catana_plot_set_x_axis(p, "modes per wire N", NULL, CATANA_PLOT_LOG);
+  catana_plot_set_y_axis(p, 0, "error", "N", CATANA_PLOT_LOG);
+  catana_plot_set_panel_height(p, 0, 260.0);
+  double ref_n = 0.0, ref_e = 0.0;
+  int any = 0;
+  for (size_t i = 0; i < count; ++i) {
+    double x[CATANA_CLI_CONVERGENCE_RUNS], e[CATANA_CLI_CONVERGENCE_RUNS],
+        f[CATANA_CLI_CONVERGENCE_RUNS];
+    size_t m = 0;
+    for (size_t k = 0; k < CATANA_CLI_CONVERGENCE_RUNS; ++k) {
+      const catana_cli_modal_run *r = &s[i].runs[k];
+      if (r->singular)
+        continue;
+      x[m] = (double)r->modes;
+      e[m] = r->max_error_N;
+      f[m] = fabs(r->first_error_N);
+      m++;
+    }
+    if (m == 0)
+      continue;
+    char label[160];
+    const char *arm = catana_case_steady_arm_name(s[i].c->steady_arm.model);
+    snprintf(label, sizeof label, "largest error, %s steady arm", arm);
+    int a = catana_plot_add(p, 0, CATANA_PLOT_LINE_MARKERS, label, m, x, e,
+                            NULL);
+    snprintf(label, sizeof label, "|first dropper error|, %s", arm);
+    int b = catana_plot_add(p, 0, CATANA_PLOT_MARKERS, label, m, x, f, NULL);
+    catana_plot_set_style(p, 0, a, (int)(2 * i));
+    catana_plot_set_style(p, 0, b, (int)(2 * i + 1));
+    if (!any) {
+      ref_n = x[0];
+      ref_e = e[0];
+      any = 1;
+    }
+  }
+  if (!any) {
+    catana_plot_free(p);
+    snprintf(message, CATANA_ERROR_MESSAGE_SIZE,
+             "convergence plot: every modal run was singular; nothing to draw");
+    return -1;
+  }
+  double rx[2] = {ref_n, (double)catana_cli_convergence_modes
+                             [CATANA_CLI_CONVERGENCE_RUNS - 1]};
+  double ry[2] = {ref_e, ref_e * ref_n / rx[1]};
+  int r = catana_plot_add(p, 0, CATANA_PLOT_LINE, "reference slope: error ~ 1/N",
+                          2, rx, ry, NULL);
+  catana_plot_set_style(p, 0, r, 5);
+  return finish(p, standalone, out, message);
+}
+
+/* ---- tension band ---------------------------------------------------------- */
+
+int catana_cli_plot_tension(const catana_tension_result *r, int standalone,
+                            catana_cli_text *out, char *message) {
+  size_t n = r->span_count;
+  double *buf = malloc(6 * n * sizeof *buf);
+  char title[160];
+  snprintf(title, sizeof title, "mid-span sag over the tension band T - %g N "
+                                "... T + %g N",
+           r->delta_N, r->delta_N);
+  catana_plot *p = buf ? catana_plot_alloc(title, 1) : NULL;
+  if (!p) {
+    free(buf);
+    return out_of_memory(message);
+  }
+  catana_plot_set_subtitle(p, "coupled model (dropper lengths fixed) beside "
+                              "the seed's dead-load model");
+  catana_plot_set_x_axis(p, "span", NULL, CATANA_PLOT_LINEAR);
+  catana_plot_set_y_axis(p, 0, "mid-span sag", "mm", CATANA_PLOT_LINEAR);
+  double *x = buf, *nom = buf + n, *lo = buf + 2 * n, *hi = buf + 3 * n;
+  double *dlo = buf + 4 * n, *dhi = buf + 5 * n;
+  for (size_t k = 0; k < n; ++k) {
+    x[k] = (double)(k + 1);
+    nom[k] = 1e3 * r->nominal_sag_m[k];
+    lo[k] = 1e3 * r->plus_sag_m[k];
+    hi[k] = 1e3 * r->minus_sag_m[k];
+    dlo[k] = 1e3 * r->deadload_plus_sag_m[k];
+    dhi[k] = 1e3 * r->deadload_minus_sag_m[k];
+  }
+  int a = catana_plot_add(p, 0, CATANA_PLOT_BAND, "coupled model, T +- dT", n,
+                          x, lo, hi);
+  int b = catana_plot_add(p, 0, CATANA_PLOT_BAND, "dead-load model, T +- dT",
+                          n, x, dlo, dhi);
+  int c = catana_plot_add(p, 0, CATANA_PLOT_LINE_MARKERS, "design tension T", n,
+                          x, nom, NULL);
+  catana_plot_set_style(p, 0, a, 1);
+  catana_plot_set_style(p, 0, b, 5);
+  catana_plot_set_style(p, 0, c, 0);
+  free(buf);
+  return finish(p, standalone, out, message);
+}
+
+/* ---- thermal (issue 6) ----------------------------------------------------- */
+
+int catana_cli_plot_thermal(const catana_cli_thermal_plot *d, int standalone,
+                            catana_cli_text *out, char *message) {
+  if (!d->time_h || !d->temperature_C || d->count == 0 ||
+      (d->sag_min_mm == NULL) != (d->sag_max_mm == NULL)) {
+    snprintf(message, CATANA_ERROR_MESSAGE_SIZE,
+             "thermal plot: needs time_h, temperature_C and at least one "
+             "sample, and both or neither of sag_min_mm and sag_max_mm");
+    return -1;
+  }
+  int tension = d->tension_tensioner_N || d->tension_no_tensioner_N;
+  int cw = d->counterweight_m != NULL;
+  int sag = d->sag_min_mm || d->sag_mm;
+  size_t panels = 1 + (size_t)tension + (size_t)cw + (size_t)sag;
+  catana_plot *p = catana_plot_alloc(d->title ? d->title : "thermal history",
+                                     panels);
+  if (!p)
+    return out_of_memory(message);
+  catana_plot_set_x_axis(p, "time", "h", CATANA_PLOT_LINEAR);
+  size_t i = 0, n = d->count;
+  catana_plot_set_panel_title(p, i, "wire temperature");
+  catana_plot_set_y_axis(p, i, "temperature", "\xc2\xb0" "C",
+                         CATANA_PLOT_LINEAR);
+  catana_plot_set_panel_height(p, i, 140.0);
+  catana_plot_add(p, i, CATANA_PLOT_LINE, "temperature", n, d->time_h,
+                  d->temperature_C, NULL);
+  if (tension) {
+    ++i;
+    catana_plot_set_panel_title(p, i, "contact-wire tension");
+    catana_plot_set_y_axis(p, i, "tension", "N", CATANA_PLOT_LINEAR);
+    catana_plot_set_panel_height(p, i, 160.0);
+    if (d->tension_tensioner_N)
+      catana_plot_add(p, i, CATANA_PLOT_LINE, "with tensioner", n, d->time_h,
+                      d->tension_tensioner_N, NULL);
+    if (d->tension_no_tensioner_N) {
+      int k = catana_plot_add(p, i, CATANA_PLOT_LINE,
+                              "without tensioner (fixed ends)", n, d->time_h,
+                              d->tension_no_tensioner_N, NULL);
+      catana_plot_set_style(p, i, k, 1);
+    }
+  }
+  if (cw) {
+    ++i;
+    catana_plot_set_panel_title(p, i, "counterweight");
+    catana_plot_set_y_axis(p, i, "position", "m", CATANA_PLOT_LINEAR);
+    catana_plot_set_panel_height(p, i, 120.0);
+    int k = catana_plot_add(p, i, CATANA_PLOT_LINE, "counterweight position", n,
+                            d->time_h, d->counterweight_m, NULL);
+    catana_plot_set_style(p, i, k, 3);
+  }
+  if (sag) {
+    ++i;
+    catana_plot_set_panel_title(p, i, "mid-span sag");
+    catana_plot_set_y_axis(p, i, "sag", "mm", CATANA_PLOT_LINEAR);
+    catana_plot_set_panel_height(p, i, 140.0);
+    if (d->sag_min_mm) {
+      int k = catana_plot_add(p, i, CATANA_PLOT_BAND, "sag band", n, d->time_h,
+                              d->sag_min_mm, d->sag_max_mm);
+      catana_plot_set_style(p, i, k, 5);
+    }
+    if (d->sag_mm)
+      catana_plot_add(p, i, CATANA_PLOT_LINE, "sag", n, d->time_h, d->sag_mm,
+                      NULL);
+  }
+  return finish(p, standalone, out, message);
+}
