@@ -11,6 +11,7 @@ int catana_cli_convergence(int argc, char **argv);
 int catana_cli_design(int argc, char **argv);
 int catana_cli_elasticity(int argc, char **argv);
 int catana_cli_tension(int argc, char **argv);
+int catana_cli_report(int argc, char **argv);
 
 extern const catana_cli_command_text catana_cli_droppers_text;
 extern const catana_cli_command_text catana_cli_modes_text;
@@ -18,5 +19,6 @@ extern const catana_cli_command_text catana_cli_convergence_text;
 extern const catana_cli_command_text catana_cli_design_text;
 extern const catana_cli_command_text catana_cli_elasticity_text;
 extern const catana_cli_command_text catana_cli_tension_text;
+extern const catana_cli_command_text catana_cli_report_text;
 
 #endif

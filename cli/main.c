@@ -28,6 +28,7 @@ static const char help[] =
     "                dropper forces, installed and unstretched lengths\n"
     "  elasticity    static elasticity along a span of a section\n"
     "  tension       mid-span sag at T - dT and T + dT, coupled and dead-load\n"
+    "  report        one self-contained HTML report of a case (-o FILE)\n"
     "  help [COMMAND]\n"
     "\n"
     "Without CASE.json a command runs the seed benchmark (the paper's 55 m\n"
@@ -51,6 +52,7 @@ static const command commands[] = {
     {"design", catana_cli_design, &catana_cli_design_text},
     {"elasticity", catana_cli_elasticity, &catana_cli_elasticity_text},
     {"tension", catana_cli_tension, &catana_cli_tension_text},
+    {"report", catana_cli_report, &catana_cli_report_text},
 };
 #define COMMAND_COUNT (sizeof commands / sizeof commands[0])
 

@@ -1,0 +1,696 @@
+/* catana report: one self-contained HTML file (inline SVG and CSS, no
+ * scripts, no external references) with a case's inputs, the section
+ * design, its checks, the elasticity, the tension band, the mode shapes and
+ * the modal method's error against the exact solution (issue 4). */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <catana/modes.h>
+
+#include "commands.h"
+#include "convergence_study.h"
+#include "default_case.h"
+#include "plots.h"
+#include "progress.h"
+#include "section_run.h"
+#include "solve.h"
+#include "version_text.h"
+
+#define TWO_PI 6.283185307179586
+#define REPORT_DELTA_N 500.0 /* the tension band, as catana tension */
+#define REPORT_FORCE_N 100.0 /* elasticity, as catana elasticity */
+#define REPORT_STEP_M 0.5
+#define REPORT_MODES 10
+
+const catana_cli_command_text catana_cli_report_text = {
+    "report", "usage: catana report [CASE.json] -o FILE.html",
+    "usage: catana report [CASE.json] -o FILE.html\n"
+    "\n"
+    "One HTML file that needs nothing else to open, print or send (inline\n"
+    "SVG and CSS, no scripts, no external references): the case's inputs,\n"
+    "the section design table and elevation, the checks (weight balance,\n"
+    "the design reproduced by analysing the design state), the static\n"
+    "elasticity of the middle span (F = 100 N, every 0.5 m), the mid-span\n"
+    "sag over the tension band T +- 500 N, the first mode shapes, the\n"
+    "modal method's error against the exact solution, and the program\n"
+    "version.  Without CASE.json: the seed span over 10 spans, flexible\n"
+    "steady arms (as catana design).  The file is written whole or not at\n"
+    "all.\n"
+    "\n"
+    "options:\n"
+    "  -o, --output FILE the HTML file to write (required)\n"
+    "  -h, --help        this help\n"
+    "\n"
+    "exit status: 0 success, 1 numerical failure, 2 bad case file or option\n"
+    "or a file that cannot be written.\n"};
+
+typedef struct {
+  catana_cli_section u;
+  catana_section_state *state; /* the design state, analysed */
+  catana_elasticity_result *el;
+  catana_tension_result *tn;
+  double delta_N;
+  int single;                  /* the case has a top-level span */
+  catana_cli_convergence_result conv;
+  catana_modes *modes[2];
+} report;
+
+/* ---- HTML helpers --------------------------------------------------------- */
+
+static void esc(catana_cli_text *t, const char *s) {
+  for (; s && *s; ++s) {
+    switch (*s) {
+    case '&':
+      catana_cli_text_append(t, "&amp;");
+      break;
+    case '<':
+      catana_cli_text_append(t, "&lt;");
+      break;
+    case '>':
+      catana_cli_text_append(t, "&gt;");
+      break;
+    case '"':
+      catana_cli_text_append(t, "&quot;");
+      break;
+    default: {
+      char c[2] = {*s, '\0'};
+      catana_cli_text_append(t, c);
+    }
+    }
+  }
+}
+
+/* A row of a two-column table: a label and a printf value. */
+static void kv(catana_cli_text *t, const char *key, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static void kv(catana_cli_text *t, const char *key, const char *fmt, ...) {
+  char v[512];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(v, sizeof v, fmt, ap);
+  va_end(ap);
+  catana_cli_text_append(t, "<tr><th>");
+  esc(t, key);
+  catana_cli_text_append(t, "</th><td class=\"l\">");
+  esc(t, v);
+  catana_cli_text_append(t, "</td></tr>\n");
+}
+
+static const char css[] =
+    "@page { size: A4; margin: 14mm 14mm 16mm 14mm; }\n"
+    "body { font-family: \"DejaVu Sans\", \"Liberation Sans\", Arial, "
+    "sans-serif; font-size: 10pt; line-height: 1.35; color: #000; "
+    "background: #fff; max-width: 182mm; margin: 0 auto; padding: 6mm; }\n"
+    "h1 { font-size: 17pt; margin: 0 0 1mm; }\n"
+    "h2 { font-size: 12.5pt; border-bottom: 1.5px solid #000; margin: 7mm 0 "
+    "2mm; padding-bottom: 0.5mm; }\n"
+    "h3 { font-size: 10.5pt; margin: 4mm 0 1mm; }\n"
+    "p { margin: 1.5mm 0; }\n"
+    ".meta { color: #333; margin: 0 0 3mm; }\n"
+    "table { border-collapse: collapse; font-size: 8.8pt; margin: 1mm 0 3mm; "
+    "font-variant-numeric: tabular-nums; }\n"
+    "th, td { border-bottom: 0.5px solid #bbb; padding: 0.6mm 2.2mm; "
+    "text-align: right; vertical-align: top; }\n"
+    "th { font-weight: bold; }\n"
+    "thead th { border-bottom: 1px solid #000; }\n"
+    "th:first-child, td.l { text-align: left; }\n"
+    "table.kv th { font-weight: normal; color: #333; text-align: left; }\n"
+    ".summary { border: 1px solid #000; padding: 2mm 3mm; margin: 3mm 0; }\n"
+    ".summary table { margin: 0; }\n"
+    ".pass { font-weight: bold; }\n"
+    ".fail { font-weight: bold; text-decoration: underline; }\n"
+    "figure { margin: 3mm 0; break-inside: avoid; page-break-inside: avoid; }\n"
+    "figure svg { width: 100%; height: auto; display: block; }\n"
+    "figcaption { font-size: 8.8pt; color: #333; }\n"
+    ".cols { display: flex; gap: 6mm; flex-wrap: wrap; }\n"
+    "footer { margin-top: 8mm; border-top: 0.5px solid #000; font-size: "
+    "8.5pt; color: #333; }\n"
+    "@media print {\n"
+    "  body { max-width: none; padding: 0; font-size: 9.5pt; }\n"
+    "  h2 { break-after: avoid; page-break-after: avoid; }\n"
+    "  tr { break-inside: avoid; }\n"
+    "  a { color: #000; text-decoration: none; }\n"
+    "}\n";
+
+/* ---- computing -------------------------------------------------------------- */
+
+static int finite_elasticity(const catana_elasticity_result *r) {
+  for (size_t i = 0; i < r->station_count; ++i) {
+    const double v[] = {r->x_m[i], r->elasticity_m_N[i],
+                        r->linear_elasticity_m_N[i], r->uplift_m[i]};
+    if (!catana_cli_all_finite(v, 4))
+      return 0;
+  }
+  const double v[] = {r->max_m_N, r->min_m_N, r->mean_m_N, r->uniformity,
+                      r->linear_max_m_N, r->linear_min_m_N,
+                      r->linear_mean_m_N, r->linear_uniformity};
+  return catana_cli_all_finite(v, 8);
+}
+
+static int finite_tension(const catana_tension_result *r) {
+  for (size_t k = 0; k < r->span_count; ++k) {
+    const double v[] = {r->nominal_sag_m[k], r->minus_sag_m[k],
+                        r->plus_sag_m[k], r->deadload_minus_sag_m[k],
+                        r->deadload_plus_sag_m[k]};
+    if (!catana_cli_all_finite(v, 5))
+      return 0;
+  }
+  return 1;
+}
+
+static int nonfinite(const report *r, const char *what) {
+  catana_cli_error("report: %s: %s: %s holds a non-finite value (numerical "
+                   "failure)",
+                   r->u.c->source, r->u.c->name, what);
+  return CATANA_EXIT_FAILURE;
+}
+
+static int compute(report *r) {
+  catana_error err = {{0}};
+  const catana_case *c = r->u.c;
+  catana_cli_progress("report", "%s: analysing the design state", c->name);
+  int ls = catana_section_analyse(r->u.d, NULL, &r->state, &err);
+  if (ls)
+    return catana_cli_library_error("report", c, ls, &err);
+  size_t span = (r->u.sum.span_count + 1) / 2;
+  double l = r->u.in.section.spans[span - 1].length_m;
+  catana_cli_progress("report", "%s: elasticity of span %zu, %.0f stations",
+                      c->name, span, floor(l / REPORT_STEP_M) + 1.0);
+  catana_elasticity_options eo = {span - 1, REPORT_FORCE_N, REPORT_STEP_M};
+  ls = catana_section_elasticity(r->u.d, &eo, &r->el, &err);
+  if (ls)
+    return catana_cli_library_error("report", c, ls, &err);
+  if (!finite_elasticity(r->el))
+    return nonfinite(r, "the elasticity");
+  double tmin = fmin(c->contact_wire.tension_N, c->messenger_wire.tension_N);
+  r->delta_N = REPORT_DELTA_N < 0.5 * tmin ? REPORT_DELTA_N : 0.1 * tmin;
+  catana_cli_progress("report", "%s: tension band T +- %g N", c->name,
+                      r->delta_N);
+  ls = catana_section_tension_sensitivity(r->u.d, r->delta_N,
+                                          CATANA_TENSION_BOTH, &r->tn, &err);
+  if (ls)
+    return catana_cli_library_error("report", c, ls, &err);
+  if (r->tn->span_count != r->u.sum.span_count || !finite_tension(r->tn))
+    return nonfinite(r, "the tension sensitivity");
+  /* The single-span studies (modes, modal method) need the top-level span:
+   * a one-span file or "spans": {"count": N}. */
+  r->single = c->spans_form != CATANA_CASE_SPANS_LIST && c->dropper_count > 0;
+  if (!r->single)
+    return 0;
+  catana_design_input in;
+  catana_case_design_input(c, &in);
+  for (int i = 0; i < 2; ++i) {
+    catana_span sp;
+    ls = i == 0 ? catana_design_contact_span(&in, &sp, &err)
+                : catana_design_messenger_span(&in, &sp, &err);
+    if (!ls)
+      ls = catana_modes_compute(&sp, REPORT_MODES, &r->modes[i], &err);
+    if (ls)
+      return catana_cli_library_error("report", c, ls, &err);
+    for (size_t m = 0; m < REPORT_MODES; ++m)
+      if (!isfinite(catana_modes_omega(r->modes[i], m)) ||
+          catana_modes_count(r->modes[i]) != REPORT_MODES)
+        return nonfinite(r, "a natural frequency");
+  }
+  int st = catana_cli_convergence_study("report", c, 1, &r->conv);
+  if (st)
+    return st;
+  for (size_t k = 0; k < CATANA_CLI_CONVERGENCE_RUNS; ++k) {
+    const catana_cli_modal_run *m = &r->conv.runs[k];
+    const double v[] = {m->max_error_N, m->max_error_percent,
+                        m->first_error_N, r->conv.first_exact_N};
+    if (!catana_cli_all_finite(v, 4))
+      return nonfinite(r, "the convergence study");
+  }
+  return 0;
+}
+
+/* ---- sections of the report -------------------------------------------------- */
+
+static void wire_row(catana_cli_text *t, const char *name,
+                     const catana_case_wire *w) {
+  catana_cli_text_append(t, "<tr><th>");
+  esc(t, name);
+  catana_cli_text_printf(t, "</th><td>%.4g</td><td>%.6g</td><td>%.6g</td>",
+                         w->mass_kg_m, w->tension_N, w->bending_stiffness_Nm2);
+  if (w->has_area)
+    catana_cli_text_printf(t, "<td>%.6g</td>", w->area_m2 * 1e6);
+  else
+    catana_cli_text_append(t, "<td>-</td>");
+  if (w->has_youngs_modulus)
+    catana_cli_text_printf(t, "<td>%.4g</td></tr>\n", w->youngs_modulus_Pa);
+  else
+    catana_cli_text_append(t, "<td>-</td></tr>\n");
+}
+
+static void section_inputs(catana_cli_text *t, const report *r) {
+  const catana_case *c = r->u.c;
+  const catana_section *sec = &r->u.in.section;
+  size_t n = r->u.sum.span_count;
+  catana_cli_text_append(t, "<h2 id=\"inputs\">1. The case</h2>\n");
+  catana_cli_text_append(t, "<table class=\"kv\">\n");
+  kv(t, "case", "%s", c->name);
+  kv(t, "file", "%s", r->u.is_default ? "embedded default "
+                                        "(examples/seed_10_spans.json)"
+                                      : c->source);
+  kv(t, "spans", "%zu, %.3f m in all", n, catana_section_support_x(sec, n));
+  kv(t, "span lengths", n > 1 && c->spans_form != CATANA_CASE_SPANS_LIST
+                            ? "%.3f m each"
+                            : "%.3f m (first)",
+     sec->spans[0].length_m);
+  kv(t, "gravity", "%g m/s^2", c->gravity_m_s2);
+  kv(t, "encumbrance", "%g m (messenger above the contact wire at the "
+                       "supports)",
+     c->encumbrance_m);
+  kv(t, "droppers", "%zu in all; own mass %g kg/m; clamps %g kg (contact), "
+                    "%g kg (messenger)",
+     r->u.sum.dropper_count, c->dropper_mass_kg_m, c->clamp_mass_contact_kg,
+     c->clamp_mass_messenger_kg);
+  if (c->steady_arm.model == CATANA_STEADY_ARM_FLEXIBLE)
+    kv(t, "steady arm", "flexible, %g N/m, static force %g N",
+       c->steady_arm.stiffness_N_m, c->steady_arm.static_force_N);
+  else
+    kv(t, "steady arm", "%s", catana_case_steady_arm_name(c->steady_arm.model));
+  if (c->messenger_spring)
+    kv(t, "messenger supports", "spring %g N/m; %s", c->messenger_stiffness_N_m,
+       c->messenger_continuous ? "continuous" : "hinged at interior supports");
+  else
+    kv(t, "messenger supports", "rigid; %s",
+       c->messenger_continuous ? "continuous" : "hinged at interior supports");
+  if (sec->element == CATANA_ELEMENT_CUBIC)
+    kv(t, "solver", "section model, Hermite cubic elements <= %g m",
+       sec->element_length_m);
+  else
+    kv(t, "solver", "section model, exact tensioned-beam elements");
+  catana_cli_text_append(t, "</table>\n");
+  catana_cli_text_append(
+      t, "<table><thead><tr><th>wire</th><th>mass (kg/m)</th><th>tension "
+         "(N)</th><th>EI (N m^2)</th><th>area (mm^2)</th><th>E "
+         "(Pa)</th></tr></thead>\n<tbody>\n");
+  wire_row(t, "contact wire", &c->contact_wire);
+  wire_row(t, "messenger wire", &c->messenger_wire);
+  catana_cli_text_append(t, "</tbody></table>\n");
+}
+
+static void section_summary(catana_cli_text *t, const report *r) {
+  const catana_section_design_summary *s = &r->u.sum;
+  size_t m = (r->tn->span_count - 1) / 2;
+  double band = (r->tn->minus_sag_m[m] - r->tn->plus_sag_m[m]) * 1e3;
+  catana_cli_text_append(t, "<div class=\"summary\"><table class=\"kv\">\n");
+  kv(t, "section", "%zu spans, %zu droppers, %s steady arm", s->span_count,
+     s->dropper_count, catana_case_steady_arm_name(r->u.c->steady_arm.model));
+  kv(t, "first dropper force", "%.2f N (span 1)", s->droppers[0].force_N);
+  kv(t, "total weight / support forces", "%.2f N / %.2f N", s->total_weight_N,
+     s->total_support_force_N);
+  char key[64];
+  snprintf(key, sizeof key, "elasticity, span %zu", r->el->span + 1);
+  kv(t, key, "max %.3f mm/N, min %.3f mm/N, uniformity U %.1f %%",
+     r->el->max_m_N * 1e3, r->el->min_m_N * 1e3, r->el->uniformity * 100.0);
+  snprintf(key, sizeof key, "mid-span sag, span %zu", m + 1);
+  kv(t, key, "%.2f mm; %.2f mm over T +- %g N (coupled model)",
+     r->tn->nominal_sag_m[m] * 1e3, band, r->delta_N);
+  kv(t, "wave speed", "%.1f m/s; operating speed at most 0.7 c = %.0f km/h",
+     s->contact_wave_speed_m_s, 0.7 * s->contact_wave_speed_m_s * 3.6);
+  catana_cli_text_append(t, "</table></div>\n");
+}
+
+static int figure(catana_cli_text *t, int rc, const catana_cli_text *svg,
+                  const char *caption, const char *message) {
+  if (rc) {
+    catana_cli_error("report: %s", message);
+    return CATANA_EXIT_FAILURE;
+  }
+  catana_cli_text_append(t, "<figure>\n");
+  catana_cli_text_append(t, svg->data ? svg->data : "");
+  catana_cli_text_append(t, "<figcaption>");
+  esc(t, caption);
+  catana_cli_text_append(t, "</figcaption>\n</figure>\n");
+  return 0;
+}
+
+static int section_design(catana_cli_text *t, const report *r) {
+  const catana_section_design_summary *s = &r->u.sum;
+  const catana_section *sec = &r->u.in.section;
+  catana_cli_text_append(t, "<h2 id=\"design\">2. Design</h2>\n");
+  catana_cli_text_append(
+      t, "<p>Form-finding of the coupled section: the dropper forces that "
+         "put the contact wire on its pre-sag at every dropper, the installed "
+         "lengths (clamp to clamp, under load) and the unstretched cut "
+         "lengths.</p>\n");
+  catana_cli_text svg = {0};
+  char message[CATANA_ERROR_MESSAGE_SIZE];
+  int rc = catana_cli_plot_design(&r->u, 0, &svg, message);
+  rc = figure(t, rc, &svg, "Figure 1. Elevation (vertical scale exaggerated), "
+                           "the contact wire against its target, and the "
+                           "dropper forces.",
+              message);
+  catana_cli_text_free(&svg);
+  if (rc)
+    return rc;
+  catana_cli_text_append(
+      t, "<h3>Droppers</h3>\n<table><thead><tr><th>span</th><th>dropper</th>"
+         "<th>position (m)</th><th>pre-sag (mm)</th><th>force (N)</th>"
+         "<th>installed length (m)</th><th>unstretched length (m)</th>"
+         "<th></th></tr></thead>\n<tbody>\n");
+  size_t j = 0;
+  for (size_t i = 0; i < s->dropper_count; ++i, ++j) {
+    const catana_section_dropper *d = &s->droppers[i];
+    if (i > 0 && d->span != s->droppers[i - 1].span)
+      j = 0;
+    double f = fabs(d->force_N) < 0.005 ? 0.0 : d->force_N;
+    catana_cli_text_printf(
+        t, "<tr><td class=\"l\">%zu</td><td>%zu</td><td>%.3f</td><td>%.1f</td>"
+           "<td>%.2f</td><td>%.4f</td><td>%.4f</td><td class=\"l\">%s</td></tr>\n",
+        d->span + 1, j + 1, d->position_m,
+        r->u.c->spans[d->span].target_sag_mm[j], f, d->length_m,
+        d->unstretched_length_m, d->compressed ? "compressed" : "");
+  }
+  catana_cli_text_append(t, "</tbody></table>\n");
+  catana_cli_text_append(
+      t, "<h3>Supports</h3>\n<table><thead><tr><th>support</th><th>x (m)</th>"
+         "<th>steady-arm force (N)</th><th>messenger support force (N)</th>"
+         "<th>contact-wire height (mm)</th></tr></thead>\n<tbody>\n");
+  for (size_t k = 0; k <= s->span_count; ++k)
+    catana_cli_text_printf(t, "<tr><td class=\"l\">%zu</td><td>%.3f</td>"
+                              "<td>%.2f</td><td>%.2f</td><td>%.2f</td></tr>\n",
+                           k + 1, catana_section_support_x(sec, k),
+                           fabs(s->steady_arm_force_N[k]) < 0.005
+                               ? 0.0
+                               : s->steady_arm_force_N[k],
+                           s->messenger_support_force_N[k],
+                           s->contact_support_height_m[k] * 1e3);
+  catana_cli_text_append(t, "</tbody></table>\n");
+  return 0;
+}
+
+static void check_row(catana_cli_text *t, const char *what, const char *value,
+                      const char *criterion, int pass) {
+  catana_cli_text_append(t, "<tr><td class=\"l\">");
+  esc(t, what);
+  catana_cli_text_append(t, "</td><td>");
+  esc(t, value);
+  catana_cli_text_append(t, "</td><td class=\"l\">");
+  esc(t, criterion);
+  catana_cli_text_printf(t, "</td><td class=\"l %s\">%s</td></tr>\n",
+                         pass ? "pass" : "fail", pass ? "pass" : "FAIL");
+}
+
+/* Weight balance and the design reproduced by an analysis of the design
+ * state: the same dropper lengths, solved again as an equilibrium. */
+static int section_checks(catana_cli_text *t, const report *r) {
+  const catana_section_design_summary *s = &r->u.sum;
+  catana_section_state_summary a;
+  catana_section_state_get(r->state, &a);
+  double fbig = 0.0, df = 0.0, dy = 0.0;
+  size_t j = 0;
+  for (size_t i = 0; i < s->dropper_count; ++i, ++j) {
+    const catana_section_dropper *d = &s->droppers[i];
+    if (i > 0 && d->span != s->droppers[i - 1].span)
+      j = 0;
+    fbig = fmax(fbig, fabs(d->force_N));
+    df = fmax(df, fabs(a.force_N[i] - d->force_N));
+    dy = fmax(dy, fabs(a.contact_height_m[i] -
+                       r->u.c->spans[d->span].target_height_m[j]));
+  }
+  double w = s->total_weight_N, sup = s->total_support_force_N;
+  const double v[] = {fbig, df, dy, w, sup};
+  if (!catana_cli_all_finite(v, 5) || a.dropper_count != s->dropper_count)
+    return nonfinite(r, "the checks");
+  char val[96], crit[160];
+  catana_cli_text_append(t, "<h2 id=\"checks\">3. Checks</h2>\n");
+  catana_cli_text_append(
+      t, "<table><thead><tr><th>check</th><th>value</th><th>criterion</th>"
+         "<th>result</th></tr></thead>\n<tbody>\n");
+  /* relative tolerances of rounding in a banded Cholesky solve, not tuned
+   * to the result: 1e-9 of the quantities compared */
+  snprintf(val, sizeof val, "%.3e N (%.2e of %.2f N)", sup - w,
+           (sup - w) / w, w);
+  check_row(t, "weight balance: support forces minus total weight", val,
+            "|difference| < 1e-9 of the weight", fabs(sup - w) < 1e-9 * w);
+  snprintf(val, sizeof val, "%.3e N", df);
+  snprintf(crit, sizeof crit, "< 1e-6 of the largest force (%.2f N)", fbig);
+  check_row(t, "design reproduced: largest dropper-force change when the "
+               "design state is analysed again",
+            val, crit, df < 1e-6 * fbig);
+  snprintf(val, sizeof val, "%.3e mm", dy * 1e3);
+  check_row(t, "design reproduced: largest distance of the analysed contact "
+               "wire from its target at a dropper",
+            val, "< 1e-6 mm", dy * 1e3 < 1e-6);
+  snprintf(val, sizeof val, "%zu", a.slack_count);
+  check_row(t, "slack droppers in the design state", val, "none",
+            a.slack_count == 0);
+  snprintf(val, sizeof val, "%zu", s->compressed_count);
+  check_row(t, "compressed droppers in the design", val, "none",
+            s->compressed_count == 0);
+  catana_cli_text_append(t, "</tbody></table>\n");
+  return 0;
+}
+
+static int section_elasticity(catana_cli_text *t, const report *r) {
+  const catana_elasticity_result *e = r->el;
+  catana_cli_text_printf(t, "<h2 id=\"elasticity\">4. Static elasticity</h2>\n"
+                            "<p>Uplift per newton of the contact wire under a "
+                            "static upward force of %g N at stations every "
+                            "%g m along span %zu (the middle span), droppers "
+                            "free to slacken, and its small-force (linear) "
+                            "value. U = (e_max - e_min) / (e_max + "
+                            "e_min).</p>\n",
+                         e->force_N, REPORT_STEP_M, e->span + 1);
+  catana_cli_text svg = {0};
+  char message[CATANA_ERROR_MESSAGE_SIZE];
+  int rc = catana_cli_plot_elasticity(&r->u, e, 0, &svg, message);
+  rc = figure(t, rc, &svg, "Figure 2. Static elasticity along the span.",
+              message);
+  catana_cli_text_free(&svg);
+  if (rc)
+    return rc;
+  catana_cli_text_append(
+      t, "<table><thead><tr><th></th><th>max (mm/N)</th><th>min (mm/N)</th>"
+         "<th>mean (mm/N)</th><th>uniformity U</th></tr></thead>\n<tbody>\n");
+  catana_cli_text_printf(t, "<tr><td class=\"l\">under F = %g N</td><td>%.4f"
+                            "</td><td>%.4f</td><td>%.4f</td><td>%.1f %%</td>"
+                            "</tr>\n",
+                         e->force_N, e->max_m_N * 1e3, e->min_m_N * 1e3,
+                         e->mean_m_N * 1e3, e->uniformity * 100.0);
+  catana_cli_text_printf(t, "<tr><td class=\"l\">linear</td><td>%.4f</td>"
+                            "<td>%.4f</td><td>%.4f</td><td>%.1f %%</td></tr>\n",
+                         e->linear_max_m_N * 1e3, e->linear_min_m_N * 1e3,
+                         e->linear_mean_m_N * 1e3,
+                         e->linear_uniformity * 100.0);
+  catana_cli_text_append(t, "</tbody></table>\n");
+  return 0;
+}
+
+static int section_tension(catana_cli_text *t, const report *r) {
+  const catana_tension_result *n = r->tn;
+  catana_cli_text_printf(
+      t, "<h2 id=\"tension\">5. Tension band and sag</h2>\n<p>Mid-span sag "
+         "of every span (depth of the contact wire below the registration "
+         "height at l/2) at the design tension and with both wires at T - %g "
+         "N and T + %g N, dropper lengths fixed (coupled model), beside the "
+         "seed's dead-load model (each wire alone, the design dropper forces "
+         "as fixed loads).</p>\n",
+      n->delta_N, n->delta_N);
+  catana_cli_text svg = {0};
+  char message[CATANA_ERROR_MESSAGE_SIZE];
+  int rc = catana_cli_plot_tension(n, 0, &svg, message);
+  rc = figure(t, rc, &svg, "Figure 3. Mid-span sag over the tension band.",
+              message);
+  catana_cli_text_free(&svg);
+  if (rc)
+    return rc;
+  catana_cli_text_append(
+      t, "<table><thead><tr><th>span</th><th>nominal (mm)</th><th>T - dT "
+         "(mm)</th><th>T + dT (mm)</th><th>change (mm)</th><th>dead-load T - "
+         "dT (mm)</th><th>dead-load T + dT (mm)</th><th>dead-load change "
+         "(mm)</th></tr></thead>\n<tbody>\n");
+  for (size_t k = 0; k < n->span_count; ++k)
+    catana_cli_text_printf(
+        t, "<tr><td class=\"l\">%zu</td><td>%.2f</td><td>%.2f</td><td>%.2f"
+           "</td><td>%.2f</td><td>%.2f</td><td>%.2f</td><td>%.2f</td></tr>\n",
+        k + 1, n->nominal_sag_m[k] * 1e3, n->minus_sag_m[k] * 1e3,
+        n->plus_sag_m[k] * 1e3, (n->minus_sag_m[k] - n->plus_sag_m[k]) * 1e3,
+        n->deadload_minus_sag_m[k] * 1e3, n->deadload_plus_sag_m[k] * 1e3,
+        (n->deadload_minus_sag_m[k] - n->deadload_plus_sag_m[k]) * 1e3);
+  catana_cli_text_append(t, "</tbody></table>\n");
+  if (r->u.is_default)
+    catana_cli_text_printf(
+        t, "<p>The seed (Fig. 11) reports %.0f mm (%.0f %%) for a %.0f N "
+           "band; see docs/section-model.md for why the models differ.</p>\n",
+        CATANA_SEED_TENSION_SAG_CHANGE_MM,
+        CATANA_SEED_TENSION_SAG_CHANGE_PERCENT, CATANA_SEED_TENSION_BAND_N);
+  return 0;
+}
+
+static int section_modes(catana_cli_text *t, const report *r) {
+  catana_cli_text_append(t, "<h2 id=\"modes\">6. Natural frequencies</h2>\n");
+  if (!r->single) {
+    catana_cli_text_append(t, "<p>The case lists spans of their own "
+                              "(\"spans\": [...]); the single-span studies of "
+                              "sections 6 and 7 need one top-level span and "
+                              "are left out.</p>\n");
+    return 0;
+  }
+  catana_cli_text_append(t, "<p>Each wire of one span as a tensioned beam on "
+                            "its own: the contact wire with its steady-arm "
+                            "ends, the messenger pinned at its supports "
+                            "(catana modes).</p>\n");
+  catana_cli_text svg = {0};
+  char message[CATANA_ERROR_MESSAGE_SIZE];
+  int rc = catana_cli_plot_modes(r->u.c, r->modes[0], r->modes[1], 4, 0, &svg,
+                                 message);
+  rc = figure(t, rc, &svg, "Figure 4. The first mode shapes of both wires.",
+              message);
+  catana_cli_text_free(&svg);
+  if (rc)
+    return rc;
+  catana_cli_text_append(t, "<table><thead><tr><th>mode</th><th>contact wire "
+                            "(Hz)</th><th>messenger wire (Hz)</th></tr>"
+                            "</thead>\n<tbody>\n");
+  for (size_t m = 0; m < REPORT_MODES; ++m)
+    catana_cli_text_printf(t, "<tr><td class=\"l\">%zu%s</td><td>%.4f</td>"
+                              "<td>%.4f</td></tr>\n",
+                           m + 1,
+                           catana_modes_is_rigid(r->modes[0], m) ? " (rigid)"
+                                                                 : "",
+                           catana_modes_omega(r->modes[0], m) / TWO_PI,
+                           catana_modes_omega(r->modes[1], m) / TWO_PI);
+  catana_cli_text_append(t, "</tbody></table>\n");
+  return 0;
+}
+
+static int section_method(catana_cli_text *t, const report *r) {
+  catana_cli_text_append(
+      t, "<h2 id=\"method\">7. Method and its error</h2>\n<p>Each wire is a "
+         "tensioned Euler-Bernoulli beam, EI y'''' - P y'' = f. catana solves "
+         "it exactly: the closed form c1 + c2 x + c3 e<sup>-kx</sup> + c4 "
+         "e<sup>-k(l-x)</sup> plus the weight and the free-space fundamental "
+         "solution of every dropper force, k = sqrt(P / EI), with no "
+         "truncation; the section model uses exact tensioned-beam elements "
+         "built from it. The seed paper's modal method expands the "
+         "deflection in N modes; its error falls slowly with N, as the "
+         "table shows for one span of this case (catana convergence).</p>\n");
+  if (!r->single)
+    return 0;
+  const catana_cli_convergence_result *c = &r->conv;
+  catana_cli_text_printf(t, "<p>Exact first dropper force: %.2f N (%s steady "
+                            "arm).</p>\n",
+                         c->first_exact_N,
+                         catana_case_steady_arm_name(c->c->steady_arm.model));
+  catana_cli_text_append(
+      t, "<table><thead><tr><th>modes N</th><th>largest error (N)</th>"
+         "<th>largest error (%)</th><th>first dropper error (N)</th></tr>"
+         "</thead>\n<tbody>\n");
+  int any = 0;
+  for (size_t k = 0; k < CATANA_CLI_CONVERGENCE_RUNS; ++k) {
+    const catana_cli_modal_run *m = &c->runs[k];
+    if (m->singular) {
+      catana_cli_text_printf(t, "<tr><td class=\"l\">%zu</td><td class=\"l\" "
+                                "colspan=\"3\">singular: ",
+                             m->modes);
+      esc(t, m->reason);
+      catana_cli_text_append(t, "</td></tr>\n");
+      continue;
+    }
+    any = 1;
+    catana_cli_text_printf(t, "<tr><td class=\"l\">%zu</td><td>%.3f</td>"
+                              "<td>%.3f</td><td>%.3f</td></tr>\n",
+                           m->modes, m->max_error_N, m->max_error_percent,
+                           m->first_error_N);
+  }
+  catana_cli_text_append(t, "</tbody></table>\n");
+  if (!any)
+    return 0;
+  catana_cli_text svg = {0};
+  char message[CATANA_ERROR_MESSAGE_SIZE];
+  int rc = catana_cli_plot_convergence(c, 1, 0, &svg, message);
+  rc = figure(t, rc, &svg, "Figure 5. Modal-method error against the number "
+                           "of modes (both axes logarithmic).",
+              message);
+  catana_cli_text_free(&svg);
+  return rc;
+}
+
+static int build_html(catana_cli_text *t, const report *r) {
+  const char *version = catana_cli_version_text();
+  size_t vlen = strcspn(version, "\n");
+  catana_cli_text_append(t, "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n"
+                            "<meta charset=\"utf-8\">\n<title>catana report: ");
+  esc(t, r->u.c->name);
+  catana_cli_text_printf(t, "</title>\n<style>\n%s</style>\n</head>\n<body>\n",
+                         css);
+  catana_cli_text_append(t, "<header>\n<h1>Catenary report</h1>\n<p class=\"meta\">");
+  esc(t, r->u.c->name);
+  catana_cli_text_printf(t, " &middot; %.*s</p>\n</header>\n", (int)vlen,
+                         version);
+  section_summary(t, r);
+  section_inputs(t, r);
+  int st = section_design(t, r);
+  if (!st)
+    st = section_checks(t, r);
+  if (!st)
+    st = section_elasticity(t, r);
+  if (!st)
+    st = section_tension(t, r);
+  if (!st)
+    st = section_modes(t, r);
+  if (!st)
+    st = section_method(t, r);
+  catana_cli_text_printf(t, "<footer>\n<p>Written by %.*s (catana report). "
+                            "Units SI; heights positive up, sags positive "
+                            "down. docs/cli.md describes every command and "
+                            "the case file.</p>\n</footer>\n</body>\n</html>\n",
+                         (int)vlen, version);
+  return st;
+}
+
+int catana_cli_report(int argc, char **argv) {
+  const catana_cli_command_text *text = &catana_cli_report_text;
+  catana_cli_option opts[] = {{"-o", "FILE", 0, NULL},
+                              {"--output", "FILE", 0, NULL}};
+  const char *path = NULL;
+  int st = catana_cli_parse_options(text, argc, argv, opts, 2, &path);
+  if (st >= 0)
+    return st;
+  if (opts[0].given && opts[1].given)
+    return catana_cli_usage_error(text, "options '-o' and '--output' are the "
+                                        "same; give one");
+  const char *output = opts[0].given ? opts[0].value : opts[1].value;
+  if (!output || !output[0])
+    return catana_cli_usage_error(text, "no output file: give -o FILE.html");
+  report r;
+  memset(&r, 0, sizeof r);
+  catana_cli_progress("report", "designing the section");
+  st = catana_cli_section_load("report", path, &r.u);
+  if (!st)
+    st = compute(&r);
+  catana_cli_progress_done();
+  catana_cli_text html = {0};
+  if (!st)
+    st = build_html(&html, &r);
+  if (!st && html.failed) {
+    catana_cli_error("report: out of memory while writing the report");
+    st = CATANA_EXIT_FAILURE;
+  }
+  if (!st) {
+    char message[CATANA_ERROR_MESSAGE_SIZE];
+    catana_cli_pending_file file;
+    memset(&file, 0, sizeof file);
+    if (catana_cli_prepare_file(output, &html, &file, message) != 0 ||
+        catana_cli_commit_files(&file, 1, message) != 0) {
+      catana_cli_error("report: %s", message);
+      st = CATANA_EXIT_USAGE;
+    }
+  }
+  catana_cli_text_free(&html);
+  catana_modes_free(r.modes[0]);
+  catana_modes_free(r.modes[1]);
+  catana_tension_result_free(r.tn);
+  catana_elasticity_result_free(r.el);
+  catana_section_state_free(r.state);
+  catana_cli_section_free(&r.u);
+  return st;
+}
