@@ -4,12 +4,21 @@ SANITIZE_BUILD ?= build-sanitize
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 
-.PHONY: all build deps run test sanitize bench install clean
+.PHONY: all build deps browser-deps run test sanitize bench install clean
+
+# Test-only Debian packages: libxml2 parses the SVG plots, libpng reads the
+# browser test's screenshot (both needed to configure the test suite);
+# Chromium renders the HTML report (make test only).
+TEST_LIBS = libxml2-dev libpng-dev
+BROWSER = chromium
 
 all: build
 
 deps:
-	@scripts/install-deps.sh
+	@scripts/install-deps.sh $(TEST_LIBS)
+
+browser-deps:
+	@scripts/install-deps.sh $(TEST_LIBS) $(BROWSER)
 
 $(BUILD)/CMakeCache.txt:
 	cmake -S . -B $(BUILD) $(CMAKE_FLAGS)
@@ -20,7 +29,7 @@ build: $(BUILD)/CMakeCache.txt
 run: deps build
 	$(BUILD)/catana droppers
 
-test: deps build
+test: deps browser-deps build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 # The tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer.

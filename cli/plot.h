@@ -80,9 +80,10 @@ void catana_plot_set_style(catana_plot *p, size_t panel, int index,
 int catana_plot_render(const catana_plot *p, int standalone,
                        catana_cli_text *out, char *message);
 
-/* Round axis ticks (exposed for the tests).  Linear: the step (1, 2 or 5 x
- * 10^k) for about `target` intervals over [lo, hi], and the range widened
- * to multiples of it.  Returns the step, or 0 for a range that is not
+/* Round axis ticks (exposed for the tests): the step, the smallest 1, 2
+ * or 5 x 10^k not below (hi - lo) / target, and the range widened to
+ * multiples of it (a range of one value is first widened by 10 % each way,
+ * or by 1 around 0).  Returns the step, or 0 for a range that is not
  * finite. */
 double catana_plot_nice_ticks(double lo, double hi, int target,
                               double *tick_lo, double *tick_hi);

@@ -30,3 +30,20 @@ foreach(script ${CATANA_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME ${name} COMMAND bash ${script} $<TARGET_FILE:catana> ${PROJECT_SOURCE_DIR})
 endforeach()
+
+# The plot tests parse the SVG with libxml2; the browser test reads the
+# screenshot with libpng (test-only dependencies, scripts/install-deps.sh).
+pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+if(TARGET test_cli_plot)
+  target_link_libraries(test_cli_plot PRIVATE PkgConfig::LIBXML2)
+endif()
+add_executable(tool_png_stats tool_png_stats.c)
+target_compile_options(tool_png_stats PRIVATE ${CATANA_WARNINGS})
+target_link_libraries(tool_png_stats PRIVATE PkgConfig::LIBPNG)
+# Headless Chromium opens the report; slow under the sanitizers for no gain
+# (the browser is not what they check), so it runs in the normal build only.
+if(NOT CATANA_SANITIZE)
+  add_test(NAME browser_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser_report.sh
+    $<TARGET_FILE:catana> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:tool_png_stats>)
+endif()
