@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# --svg on droppers, design, elasticity, modes and convergence, and
+# catana report (issue 4): the figures are written whole beside unchanged
+# standard output; the report is one self-contained HTML file (no scripts,
+# no external references), its numbers agree with the commands that compute
+# them, and every failure leaves no file behind.  Progress appears on a
+# terminal only.
+# usage: bash cli_report.sh PATH-TO-CATANA SOURCE-DIR
+. "$(dirname "$0")/common.sh"
+nonumber='(^|[^a-z])(nan|inf)([^a-z]|$)'
+
+# ---- --svg -------------------------------------------------------------------
+for cmd in droppers design elasticity modes convergence; do
+  "$catana" $cmd >"$tmp/$cmd.plain" 2>/dev/null || fail "catana $cmd: exit status $?"
+  "$catana" $cmd --svg "$tmp/$cmd.svg" >"$tmp/$cmd.out" 2>"$tmp/$cmd.err" ||
+    fail "catana $cmd --svg: exit status $?: $(cat "$tmp/$cmd.err")"
+  cmp -s "$tmp/$cmd.plain" "$tmp/$cmd.out" || fail "catana $cmd --svg changed the standard output"
+  [ -s "$tmp/$cmd.err" ] && fail "catana $cmd --svg: stderr off a terminal: $(cat "$tmp/$cmd.err")"
+  [ "$(head -c 5 "$tmp/$cmd.svg")" = "<?xml" ] || fail "$cmd.svg: no XML declaration"
+  tail -1 "$tmp/$cmd.svg" | grep -qx '</svg>' || fail "$cmd.svg: does not end with </svg>"
+  grep -qiE "$nonumber" "$tmp/$cmd.svg" && fail "$cmd.svg: nan or inf in the figure"
+  "$catana" $cmd --help | grep -qF -- '--svg FILE' || fail "catana $cmd --help: no --svg"
+done
+grep -qF 'vertical scale exaggerated' "$tmp/design.svg" || fail "design.svg: no exaggeration note"
+"$catana" design --json --svg "$tmp/dj.svg" >"$tmp/dj.out" || fail "design --json --svg"
+head -c 1 "$tmp/dj.out" | grep -qF '{' || fail "design --json --svg: stdout is not the JSON"
+cmp -s "$tmp/design.svg" "$tmp/dj.svg" || fail "design --svg: the figure depends on --json"
+expect 2 "--svg" design --svg "$tmp/no/such/dir/d.svg"
+expect 2 "outside the span" droppers --svg "$tmp/bad.svg" "$data/bad_outside_span.json"
+[ -e "$tmp/bad.svg" ] && fail "a refused case left a figure"
+expect 2 "option '--svg' needs a value" modes --svg
+
+# ---- report ------------------------------------------------------------------
+"$catana" report -o "$tmp/r.html" >"$tmp/r.out" 2>"$tmp/r.err" ||
+  fail "catana report: exit status $?: $(cat "$tmp/r.err")"
+[ -s "$tmp/r.out" ] && fail "catana report wrote to stdout"
+[ -s "$tmp/r.err" ] && fail "catana report: stderr off a terminal: $(cat "$tmp/r.err")"
+r=$tmp/r.html
+[ "$(head -1 "$r")" = "<!DOCTYPE html>" ] || fail "report: no doctype"
+grep -Eiq '<script|<link|<img|<iframe|<object|<embed|src=|href=|url\(|@import' "$r" &&
+  fail "report: a script or an external reference: $(grep -Eio '<script|<link|<img|src=|href=|url\(|@import' "$r" | sort -u)"
+others=$(grep -o 'https\?://[^" ]*' "$r" | sort -u | grep -vx 'http://www.w3.org/2000/svg' || true)
+[ -z "$others" ] || fail "report: addresses other than the SVG namespace: $others"
+grep -qiE "$nonumber" "$r" && fail "report: nan or inf: $(grep -oiE ".{30}$nonumber.{10}" "$r" | head -3)"
+[ "$(grep -c '<svg ' "$r")" -eq 5 ] || fail "report: expected 5 figures, found $(grep -c '<svg ' "$r")"
+for h in "1. The case" "2. Design" "3. Checks" "4. Static elasticity" \
+  "5. Tension band and sag" "6. Natural frequencies" "7. Method and its error" \
+  "@media print" "@page"; do
+  grep -qF "$h" "$r" || fail "report: no '$h'"
+done
+grep -qF "$("$catana" --version | head -1)" "$r" || fail "report: no program version"
+[ "$(grep -c 'class="l pass"' "$r")" -eq 5 ] || fail "report: not all 5 checks pass"
+grep -qF 'class="l fail"' "$r" && fail "report: a failed check"
+# 10 spans of 9 droppers in the design table
+[ "$(grep -cE '^<tr><td class="l">[0-9]+</td><td>[0-9]</td><td>' "$r")" -eq 90 ] ||
+  fail "report: expected 90 dropper rows"
+# its numbers are those of the commands
+exact=$("$catana" convergence "$examples/seed_flexible.json" --json |
+  sed -n 's/.*"exact_first_dropper_force_N":[[:space:]]*\([-0-9.e]*\).*/\1/p')
+grep -qF "Exact first dropper force: $(printf '%.2f' "$exact") N" "$r" ||
+  fail "report: exact first dropper force differs from catana convergence ($exact)"
+emax=$("$catana" elasticity --json | sed -n 's/^	"max_mm_per_N":[[:space:]]*\([-0-9.e]*\),/\1/p')
+grep -qF "max $(printf '%.3f' "$emax") mm/N" "$r" || fail "report: elasticity max differs from catana elasticity ($emax)"
+band=$("$catana" tension | sed -n 's/^  coupled model *\([-0-9.]*\) mm (.*/\1/p' | head -1)
+grep -qF "; $band mm over T +- 500 N" "$r" || fail "report: sag band differs from catana tension ($band mm)"
+# any case: a one-span file, and a span list (no single-span studies)
+"$catana" report "$examples/seed_rigid.json" -o "$tmp/rigid.html" 2>"$tmp/rigid.err" ||
+  fail "report seed_rigid.json: $(cat "$tmp/rigid.err")"
+grep -qF "rigid steady arm" "$tmp/rigid.html" || fail "report seed_rigid.json: wrong case"
+"$catana" report "$data/sec_good_unequal.json" --output "$tmp/u.html" 2>"$tmp/u.err" ||
+  fail "report sec_good_unequal.json: $(cat "$tmp/u.err")"
+grep -qF "are left out" "$tmp/u.html" || fail "report of a span list: no note on the single-span studies"
+# failures write nothing
+expect 2 "no output file" report
+expect 2 "give one" report -o "$tmp/a.html" --output "$tmp/b.html"
+expect 2 "outside the span" report "$data/bad_outside_span.json" -o "$tmp/bad.html"
+[ -e "$tmp/bad.html" ] && fail "a refused case left a report"
+expect 2 "cannot create" report -o "$tmp/no/such/dir/r.html"
+leftover=$(find "$tmp" -name '.*' -type f)
+[ -z "$leftover" ] && : || fail "temporary files left behind: $leftover"
+
+# ---- progress on a terminal (script(1) gives the command a pseudo-terminal)
+if command -v script >/dev/null; then
+  script -qec "'$catana' convergence >/dev/null" /dev/null >"$tmp/tty.out" 2>&1 ||
+    fail "convergence under script: exit status $?"
+  grep -qF "modal method, 400 modes" "$tmp/tty.out" || fail "no progress on a terminal: $(head -c 300 "$tmp/tty.out")"
+fi
+
+finish cli_report
