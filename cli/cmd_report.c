@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "convergence_study.h"
 #include "default_case.h"
+#include "plot.h"
 #include "plots.h"
 #include "progress.h"
 #include "section_run.h"
@@ -53,35 +54,15 @@ typedef struct {
   catana_elasticity_result *el;
   catana_tension_result *tn;
   double delta_N;
-  int single;                  /* the case has a top-level span */
+  int single; /* the case has a top-level span */
   catana_cli_convergence_result conv;
   catana_modes *modes[2];
 } report;
 
-/* ---- HTML helpers --------------------------------------------------------- */
+/* ---- HTML helpers ---------------------------------------------------------
+ */
 
-static void esc(catana_cli_text *t, const char *s) {
-  for (; s && *s; ++s) {
-    switch (*s) {
-    case '&':
-      catana_cli_text_append(t, "&amp;");
-      break;
-    case '<':
-      catana_cli_text_append(t, "&lt;");
-      break;
-    case '>':
-      catana_cli_text_append(t, "&gt;");
-      break;
-    case '"':
-      catana_cli_text_append(t, "&quot;");
-      break;
-    default: {
-      char c[2] = {*s, '\0'};
-      catana_cli_text_append(t, c);
-    }
-    }
-  }
-}
+static void esc(catana_cli_text *t, const char *s) { catana_plot_escape(t, s); }
 
 /* A row of a two-column table: a label and a printf value. */
 static void kv(catana_cli_text *t, const char *key, const char *fmt, ...)
@@ -135,7 +116,8 @@ static const char css[] =
     "  a { color: #000; text-decoration: none; }\n"
     "}\n";
 
-/* ---- computing -------------------------------------------------------------- */
+/* ---- computing --------------------------------------------------------------
+ */
 
 static int finite_elasticity(const catana_elasticity_result *r) {
   for (size_t i = 0; i < r->station_count; ++i) {
@@ -144,8 +126,9 @@ static int finite_elasticity(const catana_elasticity_result *r) {
     if (!catana_cli_all_finite(v, 4))
       return 0;
   }
-  const double v[] = {r->max_m_N, r->min_m_N, r->mean_m_N, r->uniformity,
-                      r->linear_max_m_N, r->linear_min_m_N,
+  const double v[] = {r->max_m_N,         r->min_m_N,
+                      r->mean_m_N,        r->uniformity,
+                      r->linear_max_m_N,  r->linear_min_m_N,
                       r->linear_mean_m_N, r->linear_uniformity};
   return catana_cli_all_finite(v, 8);
 }
@@ -220,15 +203,16 @@ static int compute(report *r) {
     return st;
   for (size_t k = 0; k < CATANA_CLI_CONVERGENCE_RUNS; ++k) {
     const catana_cli_modal_run *m = &r->conv.runs[k];
-    const double v[] = {m->max_error_N, m->max_error_percent,
-                        m->first_error_N, r->conv.first_exact_N};
+    const double v[] = {m->max_error_N, m->max_error_percent, m->first_error_N,
+                        r->conv.first_exact_N};
     if (!catana_cli_all_finite(v, 4))
       return nonfinite(r, "the convergence study");
   }
   return 0;
 }
 
-/* ---- sections of the report -------------------------------------------------- */
+/* ---- sections of the report
+ * -------------------------------------------------- */
 
 static void wire_row(catana_cli_text *t, const char *name,
                      const catana_case_wire *w) {
@@ -253,20 +237,23 @@ static void section_inputs(catana_cli_text *t, const report *r) {
   catana_cli_text_append(t, "<h2 id=\"inputs\">1. The case</h2>\n");
   catana_cli_text_append(t, "<table class=\"kv\">\n");
   kv(t, "case", "%s", c->name);
-  kv(t, "file", "%s", r->u.is_default ? "embedded default "
-                                        "(examples/seed_10_spans.json)"
-                                      : c->source);
+  kv(t, "file", "%s",
+     r->u.is_default ? "embedded default "
+                       "(examples/seed_10_spans.json)"
+                     : c->source);
   kv(t, "spans", "%zu, %.3f m in all", n, catana_section_support_x(sec, n));
-  kv(t, "span lengths", n > 1 && c->spans_form != CATANA_CASE_SPANS_LIST
-                            ? "%.3f m each"
-                            : "%.3f m (first)",
+  kv(t, "span lengths",
+     n > 1 && c->spans_form != CATANA_CASE_SPANS_LIST ? "%.3f m each"
+                                                      : "%.3f m (first)",
      sec->spans[0].length_m);
   kv(t, "gravity", "%g m/s^2", c->gravity_m_s2);
-  kv(t, "encumbrance", "%g m (messenger above the contact wire at the "
-                       "supports)",
+  kv(t, "encumbrance",
+     "%g m (messenger above the contact wire at the "
+     "supports)",
      c->encumbrance_m);
-  kv(t, "droppers", "%zu in all; own mass %g kg/m; clamps %g kg (contact), "
-                    "%g kg (messenger)",
+  kv(t, "droppers",
+     "%zu in all; own mass %g kg/m; clamps %g kg (contact), "
+     "%g kg (messenger)",
      r->u.sum.dropper_count, c->dropper_mass_kg_m, c->clamp_mass_contact_kg,
      c->clamp_mass_messenger_kg);
   if (c->steady_arm.model == CATANA_STEADY_ARM_FLEXIBLE)
@@ -302,7 +289,8 @@ static void section_summary(catana_cli_text *t, const report *r) {
   catana_cli_text_append(t, "<div class=\"summary\"><table class=\"kv\">\n");
   kv(t, "section", "%zu spans, %zu droppers, %s steady arm", s->span_count,
      s->dropper_count, catana_case_steady_arm_name(r->u.c->steady_arm.model));
-  kv(t, "first dropper force", "%.2f N (span 1)", s->droppers[0].force_N);
+  if (s->dropper_count > 0)
+    kv(t, "first dropper force", "%.2f N (span 1)", s->droppers[0].force_N);
   kv(t, "total weight / support forces", "%.2f N / %.2f N", s->total_weight_N,
      s->total_support_force_N);
   char key[64];
@@ -343,9 +331,10 @@ static int section_design(catana_cli_text *t, const report *r) {
   catana_cli_text svg = {0};
   char message[CATANA_ERROR_MESSAGE_SIZE];
   int rc = catana_cli_plot_design(&r->u, 0, &svg, message);
-  rc = figure(t, rc, &svg, "Figure 1. Elevation (vertical scale exaggerated), "
-                           "the contact wire against its target, and the "
-                           "dropper forces.",
+  rc = figure(t, rc, &svg,
+              "Figure 1. Elevation (vertical scale exaggerated), "
+              "the contact wire against its target, and the "
+              "dropper forces.",
               message);
   catana_cli_text_free(&svg);
   if (rc)
@@ -362,8 +351,9 @@ static int section_design(catana_cli_text *t, const report *r) {
       j = 0;
     double f = fabs(d->force_N) < 0.005 ? 0.0 : d->force_N;
     catana_cli_text_printf(
-        t, "<tr><td class=\"l\">%zu</td><td>%zu</td><td>%.3f</td><td>%.1f</td>"
-           "<td>%.2f</td><td>%.4f</td><td>%.4f</td><td class=\"l\">%s</td></tr>\n",
+        t,
+        "<tr><td class=\"l\">%zu</td><td>%zu</td><td>%.3f</td><td>%.1f</td>"
+        "<td>%.2f</td><td>%.4f</td><td>%.4f</td><td class=\"l\">%s</td></tr>\n",
         d->span + 1, j + 1, d->position_m,
         r->u.c->spans[d->span].target_sag_mm[j], f, d->length_m,
         d->unstretched_length_m, d->compressed ? "compressed" : "");
@@ -374,14 +364,13 @@ static int section_design(catana_cli_text *t, const report *r) {
          "<th>steady-arm force (N)</th><th>messenger support force (N)</th>"
          "<th>contact-wire height (mm)</th></tr></thead>\n<tbody>\n");
   for (size_t k = 0; k <= s->span_count; ++k)
-    catana_cli_text_printf(t, "<tr><td class=\"l\">%zu</td><td>%.3f</td>"
-                              "<td>%.2f</td><td>%.2f</td><td>%.2f</td></tr>\n",
-                           k + 1, catana_section_support_x(sec, k),
-                           fabs(s->steady_arm_force_N[k]) < 0.005
-                               ? 0.0
-                               : s->steady_arm_force_N[k],
-                           s->messenger_support_force_N[k],
-                           s->contact_support_height_m[k] * 1e3);
+    catana_cli_text_printf(
+        t,
+        "<tr><td class=\"l\">%zu</td><td>%.3f</td>"
+        "<td>%.2f</td><td>%.2f</td><td>%.2f</td></tr>\n",
+        k + 1, catana_section_support_x(sec, k),
+        fabs(s->steady_arm_force_N[k]) < 0.005 ? 0.0 : s->steady_arm_force_N[k],
+        s->messenger_support_force_N[k], s->contact_support_height_m[k] * 1e3);
   catana_cli_text_append(t, "</tbody></table>\n");
   return 0;
 }
@@ -426,18 +415,20 @@ static int section_checks(catana_cli_text *t, const report *r) {
          "<th>result</th></tr></thead>\n<tbody>\n");
   /* relative tolerances of rounding in a banded Cholesky solve, not tuned
    * to the result: 1e-9 of the quantities compared */
-  snprintf(val, sizeof val, "%.3e N (%.2e of %.2f N)", sup - w,
-           (sup - w) / w, w);
+  snprintf(val, sizeof val, "%.3e N (%.2e of %.2f N)", sup - w, (sup - w) / w,
+           w);
   check_row(t, "weight balance: support forces minus total weight", val,
             "|difference| < 1e-9 of the weight", fabs(sup - w) < 1e-9 * w);
   snprintf(val, sizeof val, "%.3e N", df);
   snprintf(crit, sizeof crit, "< 1e-6 of the largest force (%.2f N)", fbig);
-  check_row(t, "design reproduced: largest dropper-force change when the "
-               "design state is analysed again",
+  check_row(t,
+            "design reproduced: largest dropper-force change when the "
+            "design state is analysed again",
             val, crit, df < 1e-6 * fbig);
   snprintf(val, sizeof val, "%.3e mm", dy * 1e3);
-  check_row(t, "design reproduced: largest distance of the analysed contact "
-               "wire from its target at a dropper",
+  check_row(t,
+            "design reproduced: largest distance of the analysed contact "
+            "wire from its target at a dropper",
             val, "< 1e-6 mm", dy * 1e3 < 1e-6);
   snprintf(val, sizeof val, "%zu", a.slack_count);
   check_row(t, "slack droppers in the design state", val, "none",
@@ -451,13 +442,14 @@ static int section_checks(catana_cli_text *t, const report *r) {
 
 static int section_elasticity(catana_cli_text *t, const report *r) {
   const catana_elasticity_result *e = r->el;
-  catana_cli_text_printf(t, "<h2 id=\"elasticity\">4. Static elasticity</h2>\n"
-                            "<p>Uplift per newton of the contact wire under a "
-                            "static upward force of %g N at stations every "
-                            "%g m along span %zu (the middle span), droppers "
-                            "free to slacken, and its small-force (linear) "
-                            "value. U = (e_max - e_min) / (e_max + "
-                            "e_min).</p>\n",
+  catana_cli_text_printf(t,
+                         "<h2 id=\"elasticity\">4. Static elasticity</h2>\n"
+                         "<p>Uplift per newton of the contact wire under a "
+                         "static upward force of %g N at stations every "
+                         "%g m along span %zu (the middle span), droppers "
+                         "free to slacken, and its small-force (linear) "
+                         "value. U = (e_max - e_min) / (e_max + "
+                         "e_min).</p>\n",
                          e->force_N, REPORT_STEP_M, e->span + 1);
   catana_cli_text svg = {0};
   char message[CATANA_ERROR_MESSAGE_SIZE];
@@ -470,13 +462,15 @@ static int section_elasticity(catana_cli_text *t, const report *r) {
   catana_cli_text_append(
       t, "<table><thead><tr><th></th><th>max (mm/N)</th><th>min (mm/N)</th>"
          "<th>mean (mm/N)</th><th>uniformity U</th></tr></thead>\n<tbody>\n");
-  catana_cli_text_printf(t, "<tr><td class=\"l\">under F = %g N</td><td>%.4f"
-                            "</td><td>%.4f</td><td>%.4f</td><td>%.1f %%</td>"
-                            "</tr>\n",
+  catana_cli_text_printf(t,
+                         "<tr><td class=\"l\">under F = %g N</td><td>%.4f"
+                         "</td><td>%.4f</td><td>%.4f</td><td>%.1f %%</td>"
+                         "</tr>\n",
                          e->force_N, e->max_m_N * 1e3, e->min_m_N * 1e3,
                          e->mean_m_N * 1e3, e->uniformity * 100.0);
-  catana_cli_text_printf(t, "<tr><td class=\"l\">linear</td><td>%.4f</td>"
-                            "<td>%.4f</td><td>%.4f</td><td>%.1f %%</td></tr>\n",
+  catana_cli_text_printf(t,
+                         "<tr><td class=\"l\">linear</td><td>%.4f</td>"
+                         "<td>%.4f</td><td>%.4f</td><td>%.1f %%</td></tr>\n",
                          e->linear_max_m_N * 1e3, e->linear_min_m_N * 1e3,
                          e->linear_mean_m_N * 1e3,
                          e->linear_uniformity * 100.0);
@@ -487,12 +481,13 @@ static int section_elasticity(catana_cli_text *t, const report *r) {
 static int section_tension(catana_cli_text *t, const report *r) {
   const catana_tension_result *n = r->tn;
   catana_cli_text_printf(
-      t, "<h2 id=\"tension\">5. Tension band and sag</h2>\n<p>Mid-span sag "
-         "of every span (depth of the contact wire below the registration "
-         "height at l/2) at the design tension and with both wires at T - %g "
-         "N and T + %g N, dropper lengths fixed (coupled model), beside the "
-         "seed's dead-load model (each wire alone, the design dropper forces "
-         "as fixed loads).</p>\n",
+      t,
+      "<h2 id=\"tension\">5. Tension band and sag</h2>\n<p>Mid-span sag "
+      "of every span (depth of the contact wire below the registration "
+      "height at l/2) at the design tension and with both wires at T - %g "
+      "N and T + %g N, dropper lengths fixed (coupled model), beside the "
+      "seed's dead-load model (each wire alone, the design dropper forces "
+      "as fixed loads).</p>\n",
       n->delta_N, n->delta_N);
   catana_cli_text svg = {0};
   char message[CATANA_ERROR_MESSAGE_SIZE];
@@ -509,8 +504,9 @@ static int section_tension(catana_cli_text *t, const report *r) {
          "(mm)</th></tr></thead>\n<tbody>\n");
   for (size_t k = 0; k < n->span_count; ++k)
     catana_cli_text_printf(
-        t, "<tr><td class=\"l\">%zu</td><td>%.2f</td><td>%.2f</td><td>%.2f"
-           "</td><td>%.2f</td><td>%.2f</td><td>%.2f</td><td>%.2f</td></tr>\n",
+        t,
+        "<tr><td class=\"l\">%zu</td><td>%.2f</td><td>%.2f</td><td>%.2f"
+        "</td><td>%.2f</td><td>%.2f</td><td>%.2f</td><td>%.2f</td></tr>\n",
         k + 1, n->nominal_sag_m[k] * 1e3, n->minus_sag_m[k] * 1e3,
         n->plus_sag_m[k] * 1e3, (n->minus_sag_m[k] - n->plus_sag_m[k]) * 1e3,
         n->deadload_minus_sag_m[k] * 1e3, n->deadload_plus_sag_m[k] * 1e3,
@@ -518,8 +514,9 @@ static int section_tension(catana_cli_text *t, const report *r) {
   catana_cli_text_append(t, "</tbody></table>\n");
   if (r->u.is_default)
     catana_cli_text_printf(
-        t, "<p>The seed (Fig. 11) reports %.0f mm (%.0f %%) for a %.0f N "
-           "band; see docs/section-model.md for why the models differ.</p>\n",
+        t,
+        "<p>The seed (Fig. 11) reports %.0f mm (%.0f %%) for a %.0f N "
+        "band; see docs/section-model.md for why the models differ.</p>\n",
         CATANA_SEED_TENSION_SAG_CHANGE_MM,
         CATANA_SEED_TENSION_SAG_CHANGE_PERCENT, CATANA_SEED_TENSION_BAND_N);
   return 0;
@@ -551,13 +548,13 @@ static int section_modes(catana_cli_text *t, const report *r) {
                             "(Hz)</th><th>messenger wire (Hz)</th></tr>"
                             "</thead>\n<tbody>\n");
   for (size_t m = 0; m < REPORT_MODES; ++m)
-    catana_cli_text_printf(t, "<tr><td class=\"l\">%zu%s</td><td>%.4f</td>"
-                              "<td>%.4f</td></tr>\n",
-                           m + 1,
-                           catana_modes_is_rigid(r->modes[0], m) ? " (rigid)"
-                                                                 : "",
-                           catana_modes_omega(r->modes[0], m) / TWO_PI,
-                           catana_modes_omega(r->modes[1], m) / TWO_PI);
+    catana_cli_text_printf(
+        t,
+        "<tr><td class=\"l\">%zu%s</td><td>%.4f</td>"
+        "<td>%.4f</td></tr>\n",
+        m + 1, catana_modes_is_rigid(r->modes[0], m) ? " (rigid)" : "",
+        catana_modes_omega(r->modes[0], m) / TWO_PI,
+        catana_modes_omega(r->modes[1], m) / TWO_PI);
   catana_cli_text_append(t, "</tbody></table>\n");
   return 0;
 }
@@ -576,8 +573,9 @@ static int section_method(catana_cli_text *t, const report *r) {
   if (!r->single)
     return 0;
   const catana_cli_convergence_result *c = &r->conv;
-  catana_cli_text_printf(t, "<p>Exact first dropper force: %.2f N (%s steady "
-                            "arm).</p>\n",
+  catana_cli_text_printf(t,
+                         "<p>Exact first dropper force: %.2f N (%s steady "
+                         "arm).</p>\n",
                          c->first_exact_N,
                          catana_case_steady_arm_name(c->c->steady_arm.model));
   catana_cli_text_append(
@@ -588,16 +586,18 @@ static int section_method(catana_cli_text *t, const report *r) {
   for (size_t k = 0; k < CATANA_CLI_CONVERGENCE_RUNS; ++k) {
     const catana_cli_modal_run *m = &c->runs[k];
     if (m->singular) {
-      catana_cli_text_printf(t, "<tr><td class=\"l\">%zu</td><td class=\"l\" "
-                                "colspan=\"3\">singular: ",
+      catana_cli_text_printf(t,
+                             "<tr><td class=\"l\">%zu</td><td class=\"l\" "
+                             "colspan=\"3\">singular: ",
                              m->modes);
       esc(t, m->reason);
       catana_cli_text_append(t, "</td></tr>\n");
       continue;
     }
     any = 1;
-    catana_cli_text_printf(t, "<tr><td class=\"l\">%zu</td><td>%.3f</td>"
-                              "<td>%.3f</td><td>%.3f</td></tr>\n",
+    catana_cli_text_printf(t,
+                           "<tr><td class=\"l\">%zu</td><td>%.3f</td>"
+                           "<td>%.3f</td><td>%.3f</td></tr>\n",
                            m->modes, m->max_error_N, m->max_error_percent,
                            m->first_error_N);
   }
@@ -607,8 +607,9 @@ static int section_method(catana_cli_text *t, const report *r) {
   catana_cli_text svg = {0};
   char message[CATANA_ERROR_MESSAGE_SIZE];
   int rc = catana_cli_plot_convergence(c, 1, 0, &svg, message);
-  rc = figure(t, rc, &svg, "Figure 5. Modal-method error against the number "
-                           "of modes (both axes logarithmic).",
+  rc = figure(t, rc, &svg,
+              "Figure 5. Modal-method error against the number "
+              "of modes (both axes logarithmic).",
               message);
   catana_cli_text_free(&svg);
   return rc;
@@ -622,7 +623,8 @@ static int build_html(catana_cli_text *t, const report *r) {
   esc(t, r->u.c->name);
   catana_cli_text_printf(t, "</title>\n<style>\n%s</style>\n</head>\n<body>\n",
                          css);
-  catana_cli_text_append(t, "<header>\n<h1>Catenary report</h1>\n<p class=\"meta\">");
+  catana_cli_text_append(
+      t, "<header>\n<h1>Catenary report</h1>\n<p class=\"meta\">");
   esc(t, r->u.c->name);
   catana_cli_text_printf(t, " &middot; %.*s</p>\n</header>\n", (int)vlen,
                          version);
@@ -639,10 +641,11 @@ static int build_html(catana_cli_text *t, const report *r) {
     st = section_modes(t, r);
   if (!st)
     st = section_method(t, r);
-  catana_cli_text_printf(t, "<footer>\n<p>Written by %.*s (catana report). "
-                            "Units SI; heights positive up, sags positive "
-                            "down. docs/cli.md describes every command and "
-                            "the case file.</p>\n</footer>\n</body>\n</html>\n",
+  catana_cli_text_printf(t,
+                         "<footer>\n<p>Written by %.*s (catana report). "
+                         "Units SI; heights positive up, sags positive "
+                         "down. docs/cli.md describes every command and "
+                         "the case file.</p>\n</footer>\n</body>\n</html>\n",
                          (int)vlen, version);
   return st;
 }

@@ -38,8 +38,8 @@ struct catana_plot {
   catana_plot_scale x_scale;
   size_t panel_count;
   panel *panels;
-  int failed;         /* out of memory */
-  char error[160];    /* a wrong argument to catana_plot_add */
+  int failed;      /* out of memory */
+  char error[160]; /* a wrong argument to catana_plot_add */
 };
 
 /* ---- building ----------------------------------------------------------- */
@@ -107,8 +107,8 @@ void catana_plot_set_subtitle(catana_plot *p, const char *subtitle) {
   replace(&p->subtitle, subtitle, &p->failed);
 }
 
-void catana_plot_set_x_axis(catana_plot *p, const char *label,
-                            const char *unit, catana_plot_scale scale) {
+void catana_plot_set_x_axis(catana_plot *p, const char *label, const char *unit,
+                            catana_plot_scale scale) {
   replace(&p->x_label, label, &p->failed);
   replace(&p->x_unit, unit, &p->failed);
   p->x_scale = scale;
@@ -208,8 +208,8 @@ void catana_plot_set_style(catana_plot *p, size_t i, int index, int style) {
 
 /* ---- ticks -------------------------------------------------------------- */
 
-double catana_plot_nice_ticks(double lo, double hi, int target,
-                              double *tick_lo, double *tick_hi) {
+double catana_plot_nice_ticks(double lo, double hi, int target, double *tick_lo,
+                              double *tick_hi) {
   if (!isfinite(lo) || !isfinite(hi) || target < 1)
     return 0.0;
   if (hi < lo) {
@@ -288,34 +288,52 @@ static void tick_label(char *buf, size_t size, const axis *a, double v) {
 
 /* ---- text output -------------------------------------------------------- */
 
-static void put_escaped(catana_cli_text *t, const char *s) {
-  for (; s && *s; ++s) {
-    switch (*s) {
-    case '&':
-      catana_cli_text_append(t, "&amp;");
-      break;
-    case '<':
-      catana_cli_text_append(t, "&lt;");
-      break;
-    case '>':
-      catana_cli_text_append(t, "&gt;");
-      break;
-    case '"':
-      catana_cli_text_append(t, "&quot;");
-      break;
-    default: {
-      char c[2] = {*s, '\0'};
-      catana_cli_text_append(t, c);
+/* Length of the valid UTF-8 sequence at s, or 0. */
+static size_t utf8_length(const unsigned char *s) {
+  size_t n = s[0] < 0x80             ? 1
+             : (s[0] & 0xe0) == 0xc0 ? 2
+             : (s[0] & 0xf0) == 0xe0 ? 3
+             : (s[0] & 0xf8) == 0xf0 ? 4
+                                     : 0;
+  if (n == 2 && s[0] < 0xc2)
+    return 0; /* overlong */
+  for (size_t i = 1; i < n; ++i)
+    if ((s[i] & 0xc0) != 0x80)
+      return 0;
+  return n;
+}
+
+void catana_plot_escape(catana_cli_text *t, const char *s) {
+  const unsigned char *p = (const unsigned char *)s;
+  while (p && *p) {
+    size_t n = utf8_length(p);
+    const char *rep = NULL;
+    char c[5] = {0};
+    if (n == 0 || (n == 1 && *p < 0x20 && *p != '\t')) {
+      rep = "?"; /* not UTF-8, or a control character XML cannot hold */
+      n = 1;
+    } else if (*p == '&') {
+      rep = "&amp;";
+    } else if (*p == '<') {
+      rep = "&lt;";
+    } else if (*p == '>') {
+      rep = "&gt;";
+    } else if (*p == '"') {
+      rep = "&quot;";
+    } else {
+      memcpy(c, p, n);
+      rep = c;
     }
-    }
+    catana_cli_text_append(t, rep);
+    p += n;
   }
 }
 
-static void put_text(catana_cli_text *t, double x, double y,
-                     const char *anchor, const char *extra, const char *s) {
+static void put_text(catana_cli_text *t, double x, double y, const char *anchor,
+                     const char *extra, const char *s) {
   catana_cli_text_printf(t, "<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"%s\"%s>",
                          x, y, anchor, extra ? extra : "");
-  put_escaped(t, s);
+  catana_plot_escape(t, s);
   catana_cli_text_append(t, "</text>\n");
 }
 
@@ -327,7 +345,8 @@ static void axis_title(char *buf, size_t size, const char *label,
     snprintf(buf, size, "%s", label ? label : "");
 }
 
-/* ---- styles --------------------------------------------------------------- */
+/* ---- styles ---------------------------------------------------------------
+ */
 
 /* Colours that stay apart in greyscale, each with its own dash and marker. */
 static const char *const style_colour[CATANA_PLOT_STYLE_COUNT] = {
@@ -344,43 +363,50 @@ static void put_marker(catana_cli_text *t, int style, double x, double y) {
   switch (style) {
   case 0:
   case 5:
-    catana_cli_text_printf(t, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.1f\" "
-                              "fill=\"%s\" stroke=\"%s\"/>\n",
+    catana_cli_text_printf(t,
+                           "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.1f\" "
+                           "fill=\"%s\" stroke=\"%s\"/>\n",
                            x, y, r, fill, c);
     break;
   case 1:
-    catana_cli_text_printf(t, "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.1f\" "
-                              "height=\"%.1f\" fill=\"%s\" stroke=\"%s\"/>\n",
+    catana_cli_text_printf(t,
+                           "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.1f\" "
+                           "height=\"%.1f\" fill=\"%s\" stroke=\"%s\"/>\n",
                            x - r, y - r, 2 * r, 2 * r, fill, c);
     break;
   case 2:
-    catana_cli_text_printf(t, "<polygon points=\"%.2f,%.2f %.2f,%.2f %.2f,%.2f\" "
-                              "fill=\"%s\" stroke=\"%s\"/>\n",
+    catana_cli_text_printf(t,
+                           "<polygon points=\"%.2f,%.2f %.2f,%.2f %.2f,%.2f\" "
+                           "fill=\"%s\" stroke=\"%s\"/>\n",
                            x, y - 1.2 * r, x - r, y + 0.8 * r, x + r,
                            y + 0.8 * r, fill, c);
     break;
   case 3:
-    catana_cli_text_printf(t, "<polygon points=\"%.2f,%.2f %.2f,%.2f %.2f,%.2f "
-                              "%.2f,%.2f\" fill=\"%s\" stroke=\"%s\"/>\n",
+    catana_cli_text_printf(t,
+                           "<polygon points=\"%.2f,%.2f %.2f,%.2f %.2f,%.2f "
+                           "%.2f,%.2f\" fill=\"%s\" stroke=\"%s\"/>\n",
                            x, y - 1.3 * r, x + r, y, x, y + 1.3 * r, x - r, y,
                            fill, c);
     break;
   default:
-    catana_cli_text_printf(t, "<path d=\"M%.2f %.2fL%.2f %.2fM%.2f %.2fL%.2f "
-                              "%.2f\" stroke=\"%s\" stroke-width=\"1.4\"/>\n",
+    catana_cli_text_printf(t,
+                           "<path d=\"M%.2f %.2fL%.2f %.2fM%.2f %.2fL%.2f "
+                           "%.2f\" stroke=\"%s\" stroke-width=\"1.4\"/>\n",
                            x - r, y - r, x + r, y + r, x - r, y + r, x + r,
                            y - r, c);
   }
 }
 
 static void put_stroke_style(catana_cli_text *t, int style, double width) {
-  catana_cli_text_printf(t, " fill=\"none\" stroke=\"%s\" stroke-width=\"%.1f\"",
+  catana_cli_text_printf(t,
+                         " fill=\"none\" stroke=\"%s\" stroke-width=\"%.1f\"",
                          style_colour[style], width);
   if (style_dash[style][0])
     catana_cli_text_printf(t, " stroke-dasharray=\"%s\"", style_dash[style]);
 }
 
-/* ---- checking ------------------------------------------------------------- */
+/* ---- checking -------------------------------------------------------------
+ */
 
 static int check_value(const catana_plot *p, const series *s, size_t k,
                        const char *which, double v, catana_plot_scale scale,
@@ -414,8 +440,8 @@ static int check_and_range(const catana_plot *p, double *xmin, double *xmax,
     ymax[i] = -INFINITY;
     if (q->count == 0) {
       snprintf(message, CATANA_ERROR_MESSAGE_SIZE,
-               "plot '%.80s': panel %zu has no series", p->title ? p->title : "",
-               i + 1);
+               "plot '%.80s': panel %zu has no series",
+               p->title ? p->title : "", i + 1);
       return -1;
     }
     for (size_t j = 0; j < q->count; ++j) {
@@ -458,7 +484,8 @@ static double bar_half_width(const panel *q, const axis *ax, size_t *bars) {
       continue;
     (*bars)++;
     for (size_t k = 1; k < s->count; ++k)
-      dmin = fmin(dmin, fabs(axis_map(ax, s->x[k]) - axis_map(ax, s->x[k - 1])));
+      dmin =
+          fmin(dmin, fabs(axis_map(ax, s->x[k]) - axis_map(ax, s->x[k - 1])));
   }
   if (!isfinite(dmin) || dmin <= 0.0)
     dmin = 40.0;
@@ -494,9 +521,10 @@ static void draw_series(catana_cli_text *t, const panel *q, const series *s,
     for (size_t k = 0; k < s->count; ++k) {
       double xc = axis_map(ax, s->x[k]) + offset;
       double yv = axis_map(ay, s->y[k]);
-      catana_cli_text_printf(t, "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" "
-                                "height=\"%.2f\" fill=\"%s\" stroke=\"%s\" "
-                                "stroke-width=\"0.6\"/>\n",
+      catana_cli_text_printf(t,
+                             "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" "
+                             "height=\"%.2f\" fill=\"%s\" stroke=\"%s\" "
+                             "stroke-width=\"0.6\"/>\n",
                              xc - half, fmin(yv, base), 2.0 * half,
                              fabs(yv - base), style_bar_fill[st],
                              style_colour[st]);
@@ -515,8 +543,9 @@ static void draw_series(catana_cli_text *t, const panel *q, const series *s,
     catana_cli_text_append(t, "\"/>\n");
     break;
   case CATANA_PLOT_BAND:
-    catana_cli_text_printf(t, "<polygon fill=\"%s\" fill-opacity=\"0.7\" "
-                              "stroke=\"%s\" stroke-width=\"0.6\" points=\"",
+    catana_cli_text_printf(t,
+                           "<polygon fill=\"%s\" fill-opacity=\"0.7\" "
+                           "stroke=\"%s\" stroke-width=\"0.6\" points=\"",
                            style_bar_fill[st], style_colour[st]);
     for (size_t k = 0; k < s->count; ++k)
       catana_cli_text_printf(t, "%.2f,%.2f ", axis_map(ax, s->x[k]),
@@ -541,20 +570,22 @@ static void draw_ticks(catana_cli_text *t, const axis *a, int vertical,
                  ? a->hi - a->lo
                  : floor((a->hi + eps - first) / a->step);
   for (int i = 0; i <= (int)n; ++i) {
-    double v = first + (a->scale == CATANA_PLOT_LOG ? (double)i
-                                                    : (double)i * a->step);
+    double v =
+        first + (a->scale == CATANA_PLOT_LOG ? (double)i : (double)i * a->step);
     double pos = a->pix0 + (v - a->lo) / (a->hi - a->lo) * (a->pix1 - a->pix0);
     tick_label(buf, sizeof buf, a, v);
     if (vertical) {
-      catana_cli_text_printf(t, "<path d=\"M%.2f %.2fH%.2f\" stroke=\"#d0d0d0\" "
-                                "stroke-width=\"0.5\"/>\n",
+      catana_cli_text_printf(t,
+                             "<path d=\"M%.2f %.2fH%.2f\" stroke=\"#d0d0d0\" "
+                             "stroke-width=\"0.5\"/>\n",
                              left, pos, right);
       catana_cli_text_printf(t, "<path d=\"M%.2f %.2fh-4\" stroke=\"#000\"/>\n",
                              left, pos);
       put_text(t, left - 6.0, pos + 3.8, "end", NULL, buf);
     } else {
-      catana_cli_text_printf(t, "<path d=\"M%.2f %.2fV%.2f\" stroke=\"#d0d0d0\" "
-                                "stroke-width=\"0.5\"/>\n",
+      catana_cli_text_printf(t,
+                             "<path d=\"M%.2f %.2fV%.2f\" stroke=\"#d0d0d0\" "
+                             "stroke-width=\"0.5\"/>\n",
                              pos, top, bottom);
       catana_cli_text_printf(t, "<path d=\"M%.2f %.2fv4\" stroke=\"#000\"/>\n",
                              pos, bottom);
@@ -563,14 +594,17 @@ static void draw_ticks(catana_cli_text *t, const axis *a, int vertical,
     if (a->scale == CATANA_PLOT_LOG && i < (int)n)
       for (int m = 2; m <= 9; ++m) { /* minor ticks of the decade */
         double w = v + log10((double)m);
-        double mp = a->pix0 + (w - a->lo) / (a->hi - a->lo) * (a->pix1 - a->pix0);
+        double mp =
+            a->pix0 + (w - a->lo) / (a->hi - a->lo) * (a->pix1 - a->pix0);
         if (vertical)
-          catana_cli_text_printf(t, "<path d=\"M%.2f %.2fh-2.5\" "
-                                    "stroke=\"#000\"/>\n",
+          catana_cli_text_printf(t,
+                                 "<path d=\"M%.2f %.2fh-2.5\" "
+                                 "stroke=\"#000\"/>\n",
                                  left, mp);
         else
-          catana_cli_text_printf(t, "<path d=\"M%.2f %.2fv2.5\" "
-                                    "stroke=\"#000\"/>\n",
+          catana_cli_text_printf(t,
+                                 "<path d=\"M%.2f %.2fv2.5\" "
+                                 "stroke=\"#000\"/>\n",
                                  mp, bottom);
       }
   }
@@ -598,9 +632,10 @@ static int draw_legend(catana_cli_text *t, const panel *q, double left,
       double cy = y - 3.8;
       int st = s->style;
       if (s->kind == CATANA_PLOT_BARS || s->kind == CATANA_PLOT_BAND)
-        catana_cli_text_printf(t, "<rect x=\"%.2f\" y=\"%.2f\" width=\"24\" "
-                                  "height=\"9\" fill=\"%s\" stroke=\"%s\" "
-                                  "stroke-width=\"0.6\"/>\n",
+        catana_cli_text_printf(t,
+                               "<rect x=\"%.2f\" y=\"%.2f\" width=\"24\" "
+                               "height=\"9\" fill=\"%s\" stroke=\"%s\" "
+                               "stroke-width=\"0.6\"/>\n",
                                x + 2.0, cy - 4.5, style_bar_fill[st],
                                style_colour[st]);
       if (s->kind == CATANA_PLOT_LINE || s->kind == CATANA_PLOT_LINE_MARKERS ||
@@ -624,9 +659,8 @@ static double panel_block_height(const panel *q) {
          (rows ? 8.0 + LEGEND_ROW * rows : 0.0) + 10.0;
 }
 
-static void draw_panel(catana_cli_text *t, const catana_plot *p,
-                       const panel *q, const axis *xfit, double ymin,
-                       double ymax, double top) {
+static void draw_panel(catana_cli_text *t, const catana_plot *p, const panel *q,
+                       const axis *xfit, double ymin, double ymax, double top) {
   double left = MARGIN_LEFT, right = FIG_WIDTH - MARGIN_RIGHT;
   double ptop = top + (q->title ? 22.0 : 8.0);
   double bottom = ptop + q->height;
@@ -639,7 +673,8 @@ static void draw_panel(catana_cli_text *t, const catana_plot *p,
   if (q->title) {
     if (q->exaggeration) {
       /* figure units per metre vertically over those horizontally */
-      double ex = (q->height / (ay.hi - ay.lo)) / (PLOT_WIDTH / (ax.hi - ax.lo));
+      double ex =
+          (q->height / (ay.hi - ay.lo)) / (PLOT_WIDTH / (ax.hi - ax.lo));
       snprintf(buf, sizeof buf, "%s (vertical scale exaggerated %.2g x)",
                q->title, ex);
     } else {
@@ -647,8 +682,9 @@ static void draw_panel(catana_cli_text *t, const catana_plot *p,
     }
     put_text(t, left, top + 14.0, "start", " font-weight=\"bold\"", buf);
   }
-  catana_cli_text_printf(t, "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" "
-                            "height=\"%.2f\" fill=\"#ffffff\" stroke=\"none\"/>\n",
+  catana_cli_text_printf(t,
+                         "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" "
+                         "height=\"%.2f\" fill=\"#ffffff\" stroke=\"none\"/>\n",
                          left, ptop, right - left, bottom - ptop);
   draw_ticks(t, &ax, 0, left, ptop, right, bottom);
   draw_ticks(t, &ay, 1, left, ptop, right, bottom);
@@ -662,25 +698,27 @@ static void draw_panel(catana_cli_text *t, const catana_plot *p,
       if ((s->kind == CATANA_PLOT_BAND) != (pass == 0))
         continue;
       catana_cli_text_printf(t, "<g class=\"series\" data-label=\"");
-      put_escaped(t, s->label ? s->label : "");
+      catana_plot_escape(t, s->label ? s->label : "");
       catana_cli_text_append(t, "\">\n");
       draw_series(t, q, s, &ax, &ay, bar_index, bars, half);
       catana_cli_text_append(t, "</g>\n");
       if (s->kind == CATANA_PLOT_BARS)
         bar_index++;
     }
-  catana_cli_text_printf(t, "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" "
-                            "height=\"%.2f\" fill=\"none\" stroke=\"#000\"/>\n",
+  catana_cli_text_printf(t,
+                         "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" "
+                         "height=\"%.2f\" fill=\"none\" stroke=\"#000\"/>\n",
                          left, ptop, right - left, bottom - ptop);
   axis_title(buf, sizeof buf, p->x_label, p->x_unit);
   put_text(t, (left + right) / 2.0, bottom + 31.0, "middle",
            " class=\"axis-label\"", buf);
   axis_title(buf, sizeof buf, q->y_label, q->y_unit);
-  catana_cli_text_printf(t, "<text transform=\"translate(%.2f %.2f) "
-                            "rotate(-90)\" text-anchor=\"middle\" "
-                            "class=\"axis-label\">",
+  catana_cli_text_printf(t,
+                         "<text transform=\"translate(%.2f %.2f) "
+                         "rotate(-90)\" text-anchor=\"middle\" "
+                         "class=\"axis-label\">",
                          16.0, (ptop + bottom) / 2.0);
-  put_escaped(t, buf);
+  catana_plot_escape(t, buf);
   catana_cli_text_append(t, "</text>\n");
   draw_legend(t, q, left, bottom + 38.0 + 8.0 + 4.0);
 }
@@ -719,16 +757,18 @@ int catana_plot_render(const catana_plot *p, int standalone,
   catana_cli_text t = {0};
   if (standalone)
     catana_cli_text_append(&t, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-  catana_cli_text_printf(&t, "<svg xmlns=\"http://www.w3.org/2000/svg\" "
-                             "width=\"%.0f\" height=\"%.0f\" viewBox=\"0 0 %.0f "
-                             "%.0f\" font-family=\"DejaVu Sans, Liberation "
-                             "Sans, Arial, sans-serif\" font-size=\"%.0f\">\n",
+  catana_cli_text_printf(&t,
+                         "<svg xmlns=\"http://www.w3.org/2000/svg\" "
+                         "width=\"%.0f\" height=\"%.0f\" viewBox=\"0 0 %.0f "
+                         "%.0f\" font-family=\"DejaVu Sans, Liberation "
+                         "Sans, Arial, sans-serif\" font-size=\"%.0f\">\n",
                          FIG_WIDTH, height, FIG_WIDTH, height, FONT);
   catana_cli_text_append(&t, "<title>");
-  put_escaped(&t, p->title);
+  catana_plot_escape(&t, p->title);
   catana_cli_text_append(&t, "</title>\n");
-  catana_cli_text_printf(&t, "<rect width=\"%.0f\" height=\"%.0f\" "
-                             "fill=\"#ffffff\"/>\n",
+  catana_cli_text_printf(&t,
+                         "<rect width=\"%.0f\" height=\"%.0f\" "
+                         "fill=\"#ffffff\"/>\n",
                          FIG_WIDTH, height);
   put_text(&t, FIG_WIDTH / 2.0, 20.0, "middle",
            " font-size=\"14\" font-weight=\"bold\" class=\"title\"",

@@ -48,15 +48,14 @@ void catana_plot_free(catana_plot *p);
 /* A line under the title (NULL: none). */
 void catana_plot_set_subtitle(catana_plot *p, const char *subtitle);
 /* Shared x axis: label, unit (shown as "label (unit)"; NULL: no unit). */
-void catana_plot_set_x_axis(catana_plot *p, const char *label,
-                            const char *unit, catana_plot_scale scale);
+void catana_plot_set_x_axis(catana_plot *p, const char *label, const char *unit,
+                            catana_plot_scale scale);
 void catana_plot_set_y_axis(catana_plot *p, size_t panel, const char *label,
                             const char *unit, catana_plot_scale scale);
 void catana_plot_set_panel_title(catana_plot *p, size_t panel,
                                  const char *title);
 /* Height of the panel's plotting area in figure units (default 200). */
-void catana_plot_set_panel_height(catana_plot *p, size_t panel,
-                                  double height);
+void catana_plot_set_panel_height(catana_plot *p, size_t panel, double height);
 /* Append " (vertical scale exaggerated N x)" to the panel's title: for a
  * panel whose y axis has the x axis's unit (an elevation). */
 void catana_plot_show_exaggeration(catana_plot *p, size_t panel);
@@ -70,8 +69,7 @@ int catana_plot_add(catana_plot *p, size_t panel, catana_plot_kind kind,
                     const double *y, const double *y2);
 /* Give series `index` of `panel` style `style` (0 ... STYLE_COUNT - 1)
  * instead of its default. */
-void catana_plot_set_style(catana_plot *p, size_t panel, int index,
-                           int style);
+void catana_plot_set_style(catana_plot *p, size_t panel, int index, int style);
 
 /* The SVG text appended to `out`; standalone adds the XML declaration
  * (a file), without it the <svg> element fits inline in HTML.  0, or -1
@@ -85,8 +83,12 @@ int catana_plot_render(const catana_plot *p, int standalone,
  * multiples of it (a range of one value is first widened by 10 % each way,
  * or by 1 around 0).  Returns the step, or 0 for a range that is not
  * finite. */
-double catana_plot_nice_ticks(double lo, double hi, int target,
-                              double *tick_lo, double *tick_hi);
+double catana_plot_nice_ticks(double lo, double hi, int target, double *tick_lo,
+                              double *tick_hi);
+
+/* `s` as XML / HTML text: & < > " escaped; bytes that are not UTF-8, and
+ * control characters, become '?'. */
+void catana_plot_escape(catana_cli_text *t, const char *s);
 
 /* Write `svg` to `path` whole or not at all; 0, or the exit status 2 after
  * the message "catana: COMMAND: --svg: ...". */

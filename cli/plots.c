@@ -45,11 +45,13 @@ static catana_plot *elevation_plot(const char *title, const char *subtitle) {
   if (!p)
     return NULL;
   catana_plot_set_subtitle(p, subtitle);
-  catana_plot_set_x_axis(p, "distance along the track", "m", CATANA_PLOT_LINEAR);
+  catana_plot_set_x_axis(p, "distance along the track", "m",
+                         CATANA_PLOT_LINEAR);
   catana_plot_set_panel_title(p, 0, "elevation of both wires and the droppers");
   catana_plot_show_exaggeration(p, 0);
   catana_plot_set_y_axis(p, 0, "height", "m", CATANA_PLOT_LINEAR);
-  catana_plot_set_panel_title(p, 1, "contact wire against its target (pre-sag)");
+  catana_plot_set_panel_title(p, 1,
+                              "contact wire against its target (pre-sag)");
   catana_plot_set_y_axis(p, 1, "contact-wire height", "mm", CATANA_PLOT_LINEAR);
   catana_plot_set_panel_height(p, 1, 170.0);
   catana_plot_set_panel_title(p, 2, "dropper forces (up on the contact wire)");
@@ -62,8 +64,8 @@ static catana_plot *elevation_plot(const char *title, const char *subtitle) {
 
 int catana_cli_plot_droppers(const catana_case *const *cases,
                              const catana_design_result *const *results,
-                             size_t count, int standalone,
-                             catana_cli_text *out, char *message) {
+                             size_t count, int standalone, catana_cli_text *out,
+                             char *message) {
   if (count == 0)
     return out_of_memory(message);
   const catana_case *c0 = cases[0];
@@ -74,8 +76,10 @@ int catana_cli_plot_droppers(const catana_case *const *cases,
   double *buf = malloc((4 * n + 2 * nd) * sizeof *buf);
   char title[200], sub[200];
   snprintf(title, sizeof title, "dropper design: %s", c0->name);
-  snprintf(sub, sizeof sub, "one span of %.2f m, %zu droppers; exact solution "
-                            "unless the case says modal", l, nd);
+  snprintf(sub, sizeof sub,
+           "one span of %.2f m, %zu droppers; exact solution "
+           "unless the case says modal",
+           l, nd);
   catana_plot *p = buf ? elevation_plot(title, sub) : NULL;
   if (!p) {
     free(buf);
@@ -183,15 +187,16 @@ int catana_cli_plot_design(const catana_cli_section *u, int standalone,
   catana_plot_add(p, 0, CATANA_PLOT_SEGMENTS, "droppers", nd, dx, dc, dm);
   catana_plot_add(p, 1, CATANA_PLOT_LINE, "contact wire (design state)", n, x,
                   ymm, NULL);
-  int k = catana_plot_add(p, 1, CATANA_PLOT_MARKERS, "target (pre-sag)", nd,
-                          dx, ty, NULL);
+  int k = catana_plot_add(p, 1, CATANA_PLOT_MARKERS, "target (pre-sag)", nd, dx,
+                          ty, NULL);
   catana_plot_set_style(p, 1, k, 1);
   catana_plot_add(p, 2, CATANA_PLOT_BARS, "dropper force", nd, dx, force, NULL);
   free(buf);
   return finish(p, standalone, out, message);
 }
 
-/* ---- elasticity ------------------------------------------------------------ */
+/* ---- elasticity ------------------------------------------------------------
+ */
 
 int catana_cli_plot_elasticity(const catana_cli_section *u,
                                const catana_elasticity_result *r,
@@ -201,8 +206,9 @@ int catana_cli_plot_elasticity(const catana_cli_section *u,
   double *buf = malloc(2 * n * sizeof *buf);
   char title[200], sub[240];
   snprintf(title, sizeof title, "static elasticity: %s", u->c->name);
-  snprintf(sub, sizeof sub, "span %zu of %zu, upward force %g N; uniformity U "
-                            "= %.1f %% under F, %.1f %% linear",
+  snprintf(sub, sizeof sub,
+           "span %zu of %zu, upward force %g N; uniformity U "
+           "= %.1f %% under F, %.1f %% linear",
            r->span + 1, u->sum.span_count, r->force_N, 100.0 * r->uniformity,
            100.0 * r->linear_uniformity);
   catana_plot *p = buf ? catana_plot_alloc(title, 1) : NULL;
@@ -228,12 +234,12 @@ int catana_cli_plot_elasticity(const catana_cli_section *u,
   return finish(p, standalone, out, message);
 }
 
-/* ---- modes ----------------------------------------------------------------- */
+/* ---- modes -----------------------------------------------------------------
+ */
 
 int catana_cli_plot_modes(const catana_case *c, const catana_modes *contact,
                           const catana_modes *messenger, size_t shapes,
-                          int standalone, catana_cli_text *out,
-                          char *message) {
+                          int standalone, catana_cli_text *out, char *message) {
   const catana_modes *w[2] = {contact, messenger};
   const char *names[2] = {"contact wire", "messenger wire"};
   double l = c->span_length_m;
@@ -274,13 +280,14 @@ int catana_cli_plot_modes(const catana_case *c, const catana_modes *contact,
   return finish(p, standalone, out, message);
 }
 
-/* ---- convergence ---------------------------------------------------------- */
+/* ---- convergence ----------------------------------------------------------
+ */
 
 int catana_cli_plot_convergence(const catana_cli_convergence_result *s,
                                 size_t count, int standalone,
                                 catana_cli_text *out, char *message) {
-  catana_plot *p = catana_plot_alloc("modal method against the exact solution",
-                                     1);
+  catana_plot *p =
+      catana_plot_alloc("modal method against the exact solution", 1);
   if (!p)
     return out_of_memory(message);
   catana_plot_set_subtitle(p, "largest dropper-force error over the droppers; "
@@ -309,8 +316,8 @@ int catana_cli_plot_convergence(const catana_cli_convergence_result *s,
     char label[160];
     const char *arm = catana_case_steady_arm_name(s[i].c->steady_arm.model);
     snprintf(label, sizeof label, "largest error, %s steady arm", arm);
-    int a = catana_plot_add(p, 0, CATANA_PLOT_LINE_MARKERS, label, m, x, e,
-                            NULL);
+    int a =
+        catana_plot_add(p, 0, CATANA_PLOT_LINE_MARKERS, label, m, x, e, NULL);
     snprintf(label, sizeof label, "|first dropper error|, %s", arm);
     int b = catana_plot_add(p, 0, CATANA_PLOT_MARKERS, label, m, x, f, NULL);
     catana_plot_set_style(p, 0, a, (int)(2 * i));
@@ -327,24 +334,27 @@ int catana_cli_plot_convergence(const catana_cli_convergence_result *s,
              "convergence plot: every modal run was singular; nothing to draw");
     return -1;
   }
-  double rx[2] = {ref_n, (double)catana_cli_convergence_modes
-                             [CATANA_CLI_CONVERGENCE_RUNS - 1]};
+  double rx[2] = {
+      ref_n,
+      (double)catana_cli_convergence_modes[CATANA_CLI_CONVERGENCE_RUNS - 1]};
   double ry[2] = {ref_e, ref_e * ref_n / rx[1]};
-  int r = catana_plot_add(p, 0, CATANA_PLOT_LINE, "reference slope: error ~ 1/N",
-                          2, rx, ry, NULL);
+  int r = catana_plot_add(p, 0, CATANA_PLOT_LINE,
+                          "reference slope: error ~ 1/N", 2, rx, ry, NULL);
   catana_plot_set_style(p, 0, r, 5);
   return finish(p, standalone, out, message);
 }
 
-/* ---- tension band ---------------------------------------------------------- */
+/* ---- tension band ----------------------------------------------------------
+ */
 
 int catana_cli_plot_tension(const catana_tension_result *r, int standalone,
                             catana_cli_text *out, char *message) {
   size_t n = r->span_count;
   double *buf = malloc(6 * n * sizeof *buf);
   char title[160];
-  snprintf(title, sizeof title, "mid-span sag over the tension band T - %g N "
-                                "... T + %g N",
+  snprintf(title, sizeof title,
+           "mid-span sag over the tension band T - %g N "
+           "... T + %g N",
            r->delta_N, r->delta_N);
   catana_plot *p = buf ? catana_plot_alloc(title, 1) : NULL;
   if (!p) {
@@ -367,8 +377,8 @@ int catana_cli_plot_tension(const catana_tension_result *r, int standalone,
   }
   int a = catana_plot_add(p, 0, CATANA_PLOT_BAND, "coupled model, T +- dT", n,
                           x, lo, hi);
-  int b = catana_plot_add(p, 0, CATANA_PLOT_BAND, "dead-load model, T +- dT",
-                          n, x, dlo, dhi);
+  int b = catana_plot_add(p, 0, CATANA_PLOT_BAND, "dead-load model, T +- dT", n,
+                          x, dlo, dhi);
   int c = catana_plot_add(p, 0, CATANA_PLOT_LINE_MARKERS, "design tension T", n,
                           x, nom, NULL);
   catana_plot_set_style(p, 0, a, 1);
@@ -378,7 +388,8 @@ int catana_cli_plot_tension(const catana_tension_result *r, int standalone,
   return finish(p, standalone, out, message);
 }
 
-/* ---- thermal (issue 6) ----------------------------------------------------- */
+/* ---- thermal (issue 6) -----------------------------------------------------
+ */
 
 int catana_cli_plot_thermal(const catana_cli_thermal_plot *d, int standalone,
                             catana_cli_text *out, char *message) {
@@ -393,17 +404,36 @@ int catana_cli_plot_thermal(const catana_cli_thermal_plot *d, int standalone,
   int cw = d->counterweight_m != NULL;
   int sag = d->sag_min_mm || d->sag_mm;
   size_t panels = 1 + (size_t)tension + (size_t)cw + (size_t)sag;
-  catana_plot *p = catana_plot_alloc(d->title ? d->title : "thermal history",
-                                     panels);
+  catana_plot *p =
+      catana_plot_alloc(d->title ? d->title : "thermal history", panels);
   if (!p)
     return out_of_memory(message);
-  catana_plot_set_x_axis(p, "time", "h", CATANA_PLOT_LINEAR);
   size_t i = 0, n = d->count;
+  /* hours up to three days, then days, then years (365 d) beyond three */
+  double t0 = d->time_h[0], t1 = d->time_h[n - 1], scale = 1.0;
+  const char *unit = "h";
+  if (fabs(t1 - t0) > 3.0 * 8760.0) {
+    scale = 1.0 / 8760.0;
+    unit = "years";
+  } else if (fabs(t1 - t0) > 72.0) {
+    scale = 1.0 / 24.0;
+    unit = "d";
+  }
+  double *time = malloc(n * sizeof *time);
+  if (!time) {
+    catana_plot_free(p);
+    return out_of_memory(message);
+  }
+  for (size_t k = 0; k < n; ++k)
+    time[k] = d->time_h[k] * scale;
+  catana_plot_set_x_axis(p, "time", unit, CATANA_PLOT_LINEAR);
   catana_plot_set_panel_title(p, i, "wire temperature");
-  catana_plot_set_y_axis(p, i, "temperature", "\xc2\xb0" "C",
+  catana_plot_set_y_axis(p, i, "temperature",
+                         "\xc2\xb0"
+                         "C",
                          CATANA_PLOT_LINEAR);
   catana_plot_set_panel_height(p, i, 140.0);
-  catana_plot_add(p, i, CATANA_PLOT_LINE, "temperature", n, d->time_h,
+  catana_plot_add(p, i, CATANA_PLOT_LINE, "temperature", n, time,
                   d->temperature_C, NULL);
   if (tension) {
     ++i;
@@ -411,11 +441,11 @@ int catana_cli_plot_thermal(const catana_cli_thermal_plot *d, int standalone,
     catana_plot_set_y_axis(p, i, "tension", "N", CATANA_PLOT_LINEAR);
     catana_plot_set_panel_height(p, i, 160.0);
     if (d->tension_tensioner_N)
-      catana_plot_add(p, i, CATANA_PLOT_LINE, "with tensioner", n, d->time_h,
+      catana_plot_add(p, i, CATANA_PLOT_LINE, "with tensioner", n, time,
                       d->tension_tensioner_N, NULL);
     if (d->tension_no_tensioner_N) {
       int k = catana_plot_add(p, i, CATANA_PLOT_LINE,
-                              "without tensioner (fixed ends)", n, d->time_h,
+                              "without tensioner (fixed ends)", n, time,
                               d->tension_no_tensioner_N, NULL);
       catana_plot_set_style(p, i, k, 1);
     }
@@ -426,7 +456,7 @@ int catana_cli_plot_thermal(const catana_cli_thermal_plot *d, int standalone,
     catana_plot_set_y_axis(p, i, "position", "m", CATANA_PLOT_LINEAR);
     catana_plot_set_panel_height(p, i, 120.0);
     int k = catana_plot_add(p, i, CATANA_PLOT_LINE, "counterweight position", n,
-                            d->time_h, d->counterweight_m, NULL);
+                            time, d->counterweight_m, NULL);
     catana_plot_set_style(p, i, k, 3);
   }
   if (sag) {
@@ -435,13 +465,13 @@ int catana_cli_plot_thermal(const catana_cli_thermal_plot *d, int standalone,
     catana_plot_set_y_axis(p, i, "sag", "mm", CATANA_PLOT_LINEAR);
     catana_plot_set_panel_height(p, i, 140.0);
     if (d->sag_min_mm) {
-      int k = catana_plot_add(p, i, CATANA_PLOT_BAND, "sag band", n, d->time_h,
+      int k = catana_plot_add(p, i, CATANA_PLOT_BAND, "sag band", n, time,
                               d->sag_min_mm, d->sag_max_mm);
       catana_plot_set_style(p, i, k, 5);
     }
     if (d->sag_mm)
-      catana_plot_add(p, i, CATANA_PLOT_LINE, "sag", n, d->time_h, d->sag_mm,
-                      NULL);
+      catana_plot_add(p, i, CATANA_PLOT_LINE, "sag", n, time, d->sag_mm, NULL);
   }
+  free(time);
   return finish(p, standalone, out, message);
 }

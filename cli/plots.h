@@ -22,8 +22,8 @@
  * against the target sag (mm), and the dropper forces as bars. */
 int catana_cli_plot_droppers(const catana_case *const *cases,
                              const catana_design_result *const *results,
-                             size_t count, int standalone,
-                             catana_cli_text *out, char *message);
+                             size_t count, int standalone, catana_cli_text *out,
+                             char *message);
 
 /* catana design: the same three panels for a whole section (the wires from
  * the design state, catana_section_analyse with no load). */
@@ -40,8 +40,7 @@ int catana_cli_plot_elasticity(const catana_cli_section *u,
  * the contact wire and of the messenger, one panel each. */
 int catana_cli_plot_modes(const catana_case *c, const catana_modes *contact,
                           const catana_modes *messenger, size_t shapes,
-                          int standalone, catana_cli_text *out,
-                          char *message);
+                          int standalone, catana_cli_text *out, char *message);
 
 /* catana convergence: largest and first-dropper error against the number
  * of modes, both axes logarithmic, with a 1/N reference line. */
@@ -58,16 +57,17 @@ int catana_cli_plot_tension(const catana_tension_result *r, int standalone,
  * `count` samples; a NULL array leaves its curve (or panel) out, except
  * time_h and temperature_C, which are required. */
 typedef struct {
-  const char *title;               /* NULL: "thermal history" */
+  const char *title; /* NULL: "thermal history" */
   size_t count;
-  const double *time_h;            /* x axis, h */
-  const double *temperature_C;     /* panel 1 */
+  const double *time_h;                 /* x axis, h (shown in h up to 72 h,
+                                           in days up to 3 years, then years) */
+  const double *temperature_C;          /* panel 1 */
   const double *tension_tensioner_N;    /* panel 2: with the tensioner */
   const double *tension_no_tensioner_N; /* panel 2: fixed terminations */
-  const double *counterweight_m;   /* panel 3: counterweight position */
-  const double *sag_min_mm;        /* panel 4: the sag band, both or none */
+  const double *counterweight_m;        /* panel 3: counterweight position */
+  const double *sag_min_mm; /* panel 4: the sag band, both or none */
   const double *sag_max_mm;
-  const double *sag_mm;            /* panel 4: a sag curve in the band */
+  const double *sag_mm; /* panel 4: a sag curve in the band */
 } catana_cli_thermal_plot;
 
 int catana_cli_plot_thermal(const catana_cli_thermal_plot *d, int standalone,

@@ -24,13 +24,14 @@
 #include "plots.h"
 #include "section_run.h"
 
-/* ---- SVG inspection --------------------------------------------------------- */
+/* ---- SVG inspection ---------------------------------------------------------
+ */
 
 static xmlDocPtr parse(const catana_cli_text *t) {
   assert_non_null(t->data);
-  xmlDocPtr doc = xmlReadMemory(t->data, (int)t->length, "plot.svg", NULL,
-                                XML_PARSE_NONET | XML_PARSE_NOERROR |
-                                    XML_PARSE_NOWARNING);
+  xmlDocPtr doc =
+      xmlReadMemory(t->data, (int)t->length, "plot.svg", NULL,
+                    XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
   if (!doc)
     fail_msg("the SVG is not well-formed XML: %.300s", t->data);
   xmlNodePtr root = xmlDocGetRootElement(doc);
@@ -57,8 +58,8 @@ static int starts_ci(const char *s, const char *word) {
 /* Every number in the geometry attributes is finite and inside the figure
  * (a small margin for relative path steps and marker sizes). */
 static void check_numbers(xmlNodePtr n, double w, double h) {
-  static const char *const geo[] = {"x", "y", "cx", "cy", "r", "width",
-                                    "height", "points", "d"};
+  static const char *const geo[] = {"x",     "y",      "cx",     "cy", "r",
+                                    "width", "height", "points", "d"};
   for (; n; n = n->next) {
     if (n->type != XML_ELEMENT_NODE)
       continue;
@@ -99,8 +100,8 @@ static void collect_text(xmlNodePtr n, const char *element, const char *attr,
     if (n->type != XML_ELEMENT_NODE)
       continue;
     if (strcmp((const char *)n->name, element) == 0) {
-      xmlChar *v = attr ? xmlGetProp(n, (const xmlChar *)attr)
-                        : xmlNodeGetContent(n);
+      xmlChar *v =
+          attr ? xmlGetProp(n, (const xmlChar *)attr) : xmlNodeGetContent(n);
       if (v) {
         catana_cli_text_printf(out, "%s\n", (const char *)v);
         xmlFree(v);
@@ -170,7 +171,8 @@ static void check_svg(const catana_cli_text *t, const char *const *texts,
   xmlFreeDoc(doc);
 }
 
-/* ---- ticks -------------------------------------------------------------------- */
+/* ---- ticks
+ * -------------------------------------------------------------------- */
 
 static void nice_ticks_should_give_round_steps(void **state) {
   (void)state;
@@ -190,8 +192,7 @@ static void nice_ticks_should_give_round_steps(void **state) {
   assert_close(lo, 0.1, 1e-12, 1);
   assert_close(hi, 0.5, 1e-12, 1);
   /* a value on a tick adds no step: 0 ... 200 by 50 */
-  assert_close(catana_plot_nice_ticks(0.0, 192.6, 5, &lo, &hi), 50.0, 1e-12,
-               1);
+  assert_close(catana_plot_nice_ticks(0.0, 192.6, 5, &lo, &hi), 50.0, 1e-12, 1);
   assert_close(hi, 200.0, 1e-12, 1);
   /* one value: widened by 10 % each way, 6.3 ... 7.7 -> 6 ... 8 by 0.5 */
   assert_close(catana_plot_nice_ticks(7.0, 7.0, 5, &lo, &hi), 0.5, 1e-12, 1);
@@ -201,11 +202,11 @@ static void nice_ticks_should_give_round_steps(void **state) {
   assert_true(catana_plot_nice_ticks(0.0, INFINITY, 5, &lo, &hi) == 0.0);
 }
 
-/* ---- geometry ------------------------------------------------------------------ */
+/* ---- geometry
+ * ------------------------------------------------------------------ */
 
 /* The plot frame of the only panel: the unfilled black rectangle. */
-static void frame(xmlNodePtr root, double *x, double *y, double *w,
-                  double *h) {
+static void frame(xmlNodePtr root, double *x, double *y, double *w, double *h) {
   xmlNodePtr r = find(root, "rect", "stroke", "#000");
   assert_non_null(r);
   *x = attr_number(r, "x");
@@ -285,7 +286,8 @@ static void log_axes_should_space_decades_evenly(void **state) {
   catana_cli_text_free(&t);
 }
 
-/* ---- refusals ------------------------------------------------------------------ */
+/* ---- refusals
+ * ------------------------------------------------------------------ */
 
 static void expect_refusal(double bad, catana_plot_scale scale,
                            const char *fragment) {
@@ -342,12 +344,20 @@ static void text_should_be_escaped(void **state) {
   catana_plot_free(p);
   const char *const texts[] = {"a < b & \"c\"", "x<1> (m)", "y & z",
                                "bars & <more>", NULL};
+  /* UTF-8 passes; a stray byte and a control character become '?' */
+  catana_cli_text e = {0};
+  catana_plot_escape(&e, "\xc2\xb0"
+                         "C \xff\x01<");
+  assert_string_equal(e.data, "\xc2\xb0"
+                              "C ??&lt;");
+  catana_cli_text_free(&e);
   const char *const series[] = {"bars & <more>", NULL};
   check_svg(&t, texts, series);
   catana_cli_text_free(&t);
 }
 
-/* ---- the commands' figures for the embedded default ---------------------------- */
+/* ---- the commands' figures for the embedded default
+ * ---------------------------- */
 
 static void droppers_figure_for_the_default(void **state) {
   (void)state;
@@ -355,9 +365,8 @@ static void droppers_figure_for_the_default(void **state) {
   catana_design_result *r[2];
   for (int i = 0; i < 2; ++i) {
     catana_error err = {{0}};
-    assert_int_equal(catana_default_case_read((catana_default_which)i, &c[i],
-                                              &err),
-                     0);
+    assert_int_equal(
+        catana_default_case_read((catana_default_which)i, &c[i], &err), 0);
     catana_design_input in;
     catana_case_design_input(c[i], &in);
     assert_int_equal(catana_design_solve(&in, &r[i], &err), 0);
@@ -368,18 +377,22 @@ static void droppers_figure_for_the_default(void **state) {
   char message[CATANA_ERROR_MESSAGE_SIZE];
   assert_int_equal(catana_cli_plot_droppers(cc, rr, 2, 1, &t, message), 0);
   const char *const texts[] = {"distance along the track (m)", "height (m)",
-                               "contact-wire height (mm)", "force (N)",
-                               "vertical scale exaggerated", NULL};
-  const char *const series[] = {
-      "messenger wire",   "contact wire",        "droppers",
-      "target (pre-sag)", "rigid steady arm",    "flexible steady arm",
-      "contact wire, rigid steady arm", "contact wire, flexible steady arm",
-      NULL};
+                               "contact-wire height (mm)",     "force (N)",
+                               "vertical scale exaggerated",   NULL};
+  const char *const series[] = {"messenger wire",
+                                "contact wire",
+                                "droppers",
+                                "target (pre-sag)",
+                                "rigid steady arm",
+                                "flexible steady arm",
+                                "contact wire, rigid steady arm",
+                                "contact wire, flexible steady arm",
+                                NULL};
   check_svg(&t, texts, series);
   /* one bar per dropper in each case */
   xmlDocPtr doc = parse(&t);
-  xmlNodePtr g = find(xmlDocGetRootElement(doc), "g", "data-label",
-                      "rigid steady arm");
+  xmlNodePtr g =
+      find(xmlDocGetRootElement(doc), "g", "data-label", "rigid steady arm");
   assert_non_null(g);
   assert_int_equal(count_children(g, "rect"), 9);
   xmlFreeDoc(doc);
@@ -400,9 +413,13 @@ static void section_figures_for_the_default(void **state) {
   assert_int_equal(catana_cli_plot_design(&u, 1, &t, message), 0);
   const char *const texts[] = {"distance along the track (m)", "height (m)",
                                "force (N)", "10 spans", NULL};
-  const char *const series[] = {"messenger wire", "contact wire", "droppers",
+  const char *const series[] = {"messenger wire",
+                                "contact wire",
+                                "droppers",
                                 "contact wire (design state)",
-                                "target (pre-sag)", "dropper force", NULL};
+                                "target (pre-sag)",
+                                "dropper force",
+                                NULL};
   check_svg(&t, texts, series);
   /* 10 spans of 9 droppers: 90 segments, 90 bars */
   xmlDocPtr doc = parse(&t);
@@ -426,8 +443,8 @@ static void section_figures_for_the_default(void **state) {
   catana_elasticity_result *e = NULL;
   assert_int_equal(catana_section_elasticity(u.d, &eo, &e, &err), 0);
   assert_int_equal(catana_cli_plot_elasticity(&u, e, 1, &t, message), 0);
-  const char *const etexts[] = {"position in the span (m)",
-                                "elasticity (mm/N)", "span 5 of 10", NULL};
+  const char *const etexts[] = {"position in the span (m)", "elasticity (mm/N)",
+                                "span 5 of 10", NULL};
   const char *const eseries[] = {"under F = 100 N (droppers may slacken)",
                                  "linear (small force)", NULL};
   check_svg(&t, etexts, eseries);
@@ -441,8 +458,8 @@ static void section_figures_for_the_default(void **state) {
   assert_int_equal(catana_cli_plot_tension(tr, 1, &t, message), 0);
   const char *const ttexts[] = {"span", "mid-span sag (mm)", NULL};
   const char *const tseries[] = {"coupled model, T +- dT",
-                                 "dead-load model, T +- dT",
-                                 "design tension T", NULL};
+                                 "dead-load model, T +- dT", "design tension T",
+                                 NULL};
   check_svg(&t, ttexts, tseries);
   catana_cli_text_free(&t);
   catana_tension_result_free(tr);
@@ -455,9 +472,8 @@ static void modes_and_convergence_figures_for_the_default(void **state) {
   catana_cli_convergence_result s[2];
   catana_error err = {{0}};
   for (int i = 0; i < 2; ++i) {
-    assert_int_equal(catana_default_case_read((catana_default_which)i, &c[i],
-                                              &err),
-                     0);
+    assert_int_equal(
+        catana_default_case_read((catana_default_which)i, &c[i], &err), 0);
     assert_int_equal(catana_cli_convergence_study("test", c[i], 0, &s[i]), 0);
   }
   char message[CATANA_ERROR_MESSAGE_SIZE];
@@ -518,17 +534,25 @@ static void thermal_figure_from_plain_arrays(void **state) {
     lo[i] = sag[i] - 3.0;
     hi[i] = sag[i] + 3.0;
   }
-  catana_cli_thermal_plot d = {NULL, N, t_h, temp, with, without, cw,
-                               lo, hi, sag};
+  catana_cli_thermal_plot d = {NULL,    N,  t_h, temp, with,
+                               without, cw, lo,  hi,   sag};
   catana_cli_text t = {0};
   char message[CATANA_ERROR_MESSAGE_SIZE];
   assert_int_equal(catana_cli_plot_thermal(&d, 1, &t, message), 0);
-  const char *const texts[] = {"thermal history", "time (h)",
-                               "temperature (\xc2\xb0" "C)", "tension (N)",
-                               "position (m)", "sag (mm)", NULL};
-  const char *const series[] = {"temperature", "with tensioner",
+  const char *const texts[] = {"thermal history",
+                               "time (h)",
+                               "temperature (\xc2\xb0"
+                               "C)",
+                               "tension (N)",
+                               "position (m)",
+                               "sag (mm)",
+                               NULL};
+  const char *const series[] = {"temperature",
+                                "with tensioner",
                                 "without tensioner (fixed ends)",
-                                "counterweight position", "sag band", "sag",
+                                "counterweight position",
+                                "sag band",
+                                "sag",
                                 NULL};
   check_svg(&t, texts, series);
   catana_cli_text_free(&t);
@@ -541,12 +565,30 @@ static void thermal_figure_from_plain_arrays(void **state) {
   d.sag_max_mm = NULL;
   assert_int_equal(catana_cli_plot_thermal(&d, 1, &t, message), -1);
   /* only the required curves: one panel */
-  catana_cli_thermal_plot m = {"minimal", N, t_h, temp, NULL, NULL, NULL,
-                               NULL, NULL, NULL};
+  catana_cli_thermal_plot m = {"minimal", N,    t_h,  temp, NULL,
+                               NULL,      NULL, NULL, NULL, NULL};
   assert_int_equal(catana_cli_plot_thermal(&m, 1, &t, message), 0);
-  const char *const mtexts[] = {"minimal", "temperature (\xc2\xb0" "C)", NULL};
+  const char *const mtexts[] = {"minimal",
+                                "temperature (\xc2\xb0"
+                                "C)",
+                                NULL};
   check_svg(&t, mtexts, NULL);
   assert_null(strstr(t.data, "tension (N)"));
+  catana_cli_text_free(&t);
+  /* longer histories: 24 h x 49 samples is 48 days, 8760 h x 49 is 48 years */
+  double long_h[N];
+  for (int i = 0; i < N; ++i)
+    long_h[i] = 24.0 * i;
+  m.time_h = long_h;
+  assert_int_equal(catana_cli_plot_thermal(&m, 1, &t, message), 0);
+  const char *const dtexts[] = {"time (d)", "40", NULL};
+  check_svg(&t, dtexts, NULL);
+  catana_cli_text_free(&t);
+  for (int i = 0; i < N; ++i)
+    long_h[i] = 8760.0 * i;
+  assert_int_equal(catana_cli_plot_thermal(&m, 1, &t, message), 0);
+  const char *const ytexts[] = {"time (years)", "40", NULL};
+  check_svg(&t, ytexts, NULL);
   catana_cli_text_free(&t);
 }
 
