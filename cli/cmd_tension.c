@@ -7,15 +7,17 @@
 
 #include "commands.h"
 #include "default_case.h"
+#include "plot.h"
+#include "plots.h"
 #include "section_run.h"
 #include "solve.h"
 
 const catana_cli_command_text catana_cli_tension_text = {
     "tension",
     "usage: catana tension [CASE.json] [--delta-N dT] "
-    "[--wire contact|messenger|both] [--json]",
+    "[--wire contact|messenger|both] [--json] [--svg FILE]",
     "usage: catana tension [CASE.json] [--delta-N dT] "
-    "[--wire contact|messenger|both] [--json]\n"
+    "[--wire contact|messenger|both] [--json] [--svg FILE]\n"
     "\n"
     "Tension sensitivity of the designed section: the mid-span sag of every\n"
     "span (depth of the contact wire below the registration height at l/2)\n"
@@ -30,6 +32,7 @@ const catana_cli_command_text catana_cli_tension_text = {
     "                    every changed wire (default 500)\n"
     "  --wire W          contact, messenger or both (default both)\n"
     "  --json            print JSON\n"
+    "  --svg FILE        also write a figure of the mid-span sags and bands\n"
     "  -h, --help        this help\n"
     "\n"
     "exit status: 0 success, 1 numerical failure, 2 bad case file or option.\n"};
@@ -154,9 +157,10 @@ int catana_cli_tension(int argc, char **argv) {
   const catana_cli_command_text *text = &catana_cli_tension_text;
   catana_cli_option opts[] = {{"--delta-N", "dT", 0, NULL},
                               {"--wire", "contact|messenger|both", 0, NULL},
-                              {"--json", NULL, 0, NULL}};
+                              {"--json", NULL, 0, NULL},
+                              {"--svg", "FILE", 0, NULL}};
   const char *path = NULL;
-  int st = catana_cli_parse_options(text, argc, argv, opts, 3, &path);
+  int st = catana_cli_parse_options(text, argc, argv, opts, 4, &path);
   if (st >= 0)
     return st;
   double delta = 500.0;
@@ -219,6 +223,17 @@ int catana_cli_tension(int argc, char **argv) {
       catana_cli_error("tension: out of memory while formatting the output");
       st = CATANA_EXIT_FAILURE;
     }
+  }
+  if (!st && opts[3].given) {
+    catana_cli_text svg = {0};
+    char message[CATANA_ERROR_MESSAGE_SIZE];
+    if (catana_cli_plot_tension(r, 1, &svg, message)) {
+      catana_cli_error("tension: --svg: %s", message);
+      st = CATANA_EXIT_FAILURE;
+    } else {
+      st = catana_plot_write_file("tension", opts[3].value, &svg);
+    }
+    catana_cli_text_free(&svg);
   }
   if (!st)
     st = catana_cli_text_write(&out, stdout);

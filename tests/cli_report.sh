@@ -10,7 +10,7 @@
 nonumber='(^|[^a-z])(nan|inf)([^a-z]|$)'
 
 # ---- --svg -------------------------------------------------------------------
-for cmd in droppers design elasticity modes convergence; do
+for cmd in droppers design elasticity modes convergence tension; do
   "$catana" $cmd >"$tmp/$cmd.plain" 2>/dev/null || fail "catana $cmd: exit status $?"
   "$catana" $cmd --svg "$tmp/$cmd.svg" >"$tmp/$cmd.out" 2>"$tmp/$cmd.err" ||
     fail "catana $cmd --svg: exit status $?: $(cat "$tmp/$cmd.err")"
