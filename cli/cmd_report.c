@@ -491,8 +491,21 @@ static int section_tension(catana_cli_text *t, const report *r) {
       n->delta_N, n->delta_N);
   catana_cli_text svg = {0};
   char message[CATANA_ERROR_MESSAGE_SIZE];
-  int rc = catana_cli_plot_tension(n, 0, &svg, message);
-  rc = figure(t, rc, &svg, "Figure 3. Mid-span sag over the tension band.",
+  catana_cli_sag_envelope e;
+  int rc = catana_cli_sag_envelope_compute(&r->u, (n->span_count - 1) / 2,
+                                           n->delta_N, &e, message);
+  if (!rc)
+    rc = catana_cli_plot_sag_envelope(&r->u, &e, 0, &svg, message);
+  catana_cli_sag_envelope_free(&e);
+  rc = figure(t, rc, &svg, "Figure 3. The contact wire of the middle span "
+                           "over the tension band.",
+              message);
+  catana_cli_text_free(&svg);
+  if (rc)
+    return rc;
+  rc = catana_cli_plot_tension(n, 0, &svg, message);
+  rc = figure(t, rc, &svg, "Figure 4. Mid-span sag of every span over the "
+                           "tension band.",
               message);
   catana_cli_text_free(&svg);
   if (rc)
@@ -539,7 +552,7 @@ static int section_modes(catana_cli_text *t, const report *r) {
   char message[CATANA_ERROR_MESSAGE_SIZE];
   int rc = catana_cli_plot_modes(r->u.c, r->modes[0], r->modes[1], 4, 0, &svg,
                                  message);
-  rc = figure(t, rc, &svg, "Figure 4. The first mode shapes of both wires.",
+  rc = figure(t, rc, &svg, "Figure 5. The first mode shapes of both wires.",
               message);
   catana_cli_text_free(&svg);
   if (rc)
@@ -608,7 +621,7 @@ static int section_method(catana_cli_text *t, const report *r) {
   char message[CATANA_ERROR_MESSAGE_SIZE];
   int rc = catana_cli_plot_convergence(c, 1, 0, &svg, message);
   rc = figure(t, rc, &svg,
-              "Figure 5. Modal-method error against the number "
+              "Figure 6. Modal-method error against the number "
               "of modes (both axes logarithmic).",
               message);
   catana_cli_text_free(&svg);

@@ -388,6 +388,102 @@ int catana_cli_plot_tension(const catana_tension_result *r, int standalone,
   return finish(p, standalone, out, message);
 }
 
+/* ---- sag envelope ----------------------------------------------------------- */
+
+void catana_cli_sag_envelope_free(catana_cli_sag_envelope *e) {
+  free(e->x_m);
+  memset(e, 0, sizeof *e);
+}
+
+int catana_cli_sag_envelope_compute(const catana_cli_section *u, size_t span,
+                                    double delta_N, catana_cli_sag_envelope *e,
+                                    char *message) {
+  const catana_section *sec = &u->in.section;
+  memset(e, 0, sizeof *e);
+  if (span >= sec->span_count) {
+    snprintf(message, CATANA_ERROR_MESSAGE_SIZE,
+             "sag envelope: span %zu of %zu", span + 1, sec->span_count);
+    return -1;
+  }
+  double x0 = catana_section_support_x(sec, span);
+  size_t n = samples_over(0.0, sec->spans[span].length_m);
+  e->x_m = malloc(4 * n * sizeof *e->x_m);
+  if (!e->x_m)
+    return out_of_memory(message);
+  e->span = span;
+  e->delta_N = delta_N;
+  e->count = n;
+  e->nominal_mm = e->x_m + n;
+  e->minus_mm = e->x_m + 2 * n;
+  e->plus_mm = e->x_m + 3 * n;
+  fill_samples(x0, x0 + sec->spans[span].length_m, n, e->x_m);
+  double *out[3] = {e->nominal_mm, e->minus_mm, e->plus_mm};
+  const double change[3] = {0.0, -delta_N, delta_N};
+  for (int k = 0; k < 3; ++k) {
+    catana_section_load ld;
+    memset(&ld, 0, sizeof ld);
+    ld.contact_tension_change_N = change[k];
+    ld.messenger_tension_change_N = change[k];
+    catana_section_state *st = NULL;
+    catana_error err = {{0}};
+    int ls = catana_section_analyse(u->d, &ld, &st, &err);
+    if (ls) {
+      snprintf(message, CATANA_ERROR_MESSAGE_SIZE,
+               "sag envelope at a tension change of %g N: %.200s", change[k],
+               err.message);
+      catana_cli_sag_envelope_free(e);
+      return -1;
+    }
+    for (size_t i = 0; i < n; ++i)
+      out[k][i] =
+          1e3 * catana_section_state_eval(st, CATANA_WIRE_CONTACT, e->x_m[i], 0);
+    catana_section_state_free(st);
+  }
+  return 0;
+}
+
+int catana_cli_plot_sag_envelope(const catana_cli_section *u,
+                                 const catana_cli_sag_envelope *e,
+                                 int standalone, catana_cli_text *out,
+                                 char *message) {
+  char title[160], sub[200], band[96];
+  snprintf(title, sizeof title, "sag envelope of span %zu over the tension band",
+           e->span + 1);
+  snprintf(sub, sizeof sub, "contact wire with both wires at T - %g N, T and "
+                            "T + %g N, dropper lengths fixed",
+           e->delta_N, e->delta_N);
+  catana_plot *p = catana_plot_alloc(title, 1);
+  if (!p)
+    return out_of_memory(message);
+  catana_plot_set_subtitle(p, sub);
+  catana_plot_set_x_axis(p, "distance along the track", "m", CATANA_PLOT_LINEAR);
+  catana_plot_set_y_axis(p, 0, "contact-wire height", "mm", CATANA_PLOT_LINEAR);
+  catana_plot_set_panel_height(p, 0, 220.0);
+  snprintf(band, sizeof band, "T - %g N ... T + %g N", e->delta_N, e->delta_N);
+  int a = catana_plot_add(p, 0, CATANA_PLOT_BAND, band, e->count, e->x_m,
+                          e->minus_mm, e->plus_mm);
+  catana_plot_set_style(p, 0, a, 1);
+  int nom = catana_plot_add(p, 0, CATANA_PLOT_LINE, "design tension T",
+                            e->count, e->x_m, e->nominal_mm, NULL);
+  catana_plot_set_style(p, 0, nom, 0);
+  const catana_case_span *cs = &u->c->spans[e->span];
+  double x0 = catana_section_support_x(&u->in.section, e->span);
+  double *t = malloc(2 * cs->dropper_count * sizeof *t);
+  if (!t) {
+    catana_plot_free(p);
+    return out_of_memory(message);
+  }
+  for (size_t j = 0; j < cs->dropper_count; ++j) {
+    t[j] = x0 + cs->dropper_position_m[j];
+    t[cs->dropper_count + j] = 1e3 * cs->target_height_m[j];
+  }
+  int k = catana_plot_add(p, 0, CATANA_PLOT_MARKERS, "target (pre-sag)",
+                          cs->dropper_count, t, t + cs->dropper_count, NULL);
+  catana_plot_set_style(p, 0, k, 1);
+  free(t);
+  return finish(p, standalone, out, message);
+}
+
 /* ---- thermal (issue 6) -----------------------------------------------------
  */
 

@@ -53,6 +53,30 @@ int catana_cli_plot_convergence(const catana_cli_convergence_result *s,
 int catana_cli_plot_tension(const catana_tension_result *r, int standalone,
                             catana_cli_text *out, char *message);
 
+/* The sag envelope of one span: the contact-wire height along span `span`
+ * (0-based) in the design state and with both wires at T - dT and T + dT,
+ * dropper lengths fixed (catana_section_analyse; the states of
+ * catana_section_tension_sensitivity).  Owns its arrays: release with
+ * catana_cli_sag_envelope_free (accepts a zeroed struct). */
+typedef struct {
+  size_t span;
+  double delta_N;
+  size_t count;
+  double *x_m;        /* section coordinates */
+  double *nominal_mm; /* contact-wire height, mm, y up */
+  double *minus_mm;   /* at T - dT */
+  double *plus_mm;    /* at T + dT */
+} catana_cli_sag_envelope;
+
+int catana_cli_sag_envelope_compute(const catana_cli_section *u, size_t span,
+                                    double delta_N, catana_cli_sag_envelope *e,
+                                    char *message);
+void catana_cli_sag_envelope_free(catana_cli_sag_envelope *e);
+int catana_cli_plot_sag_envelope(const catana_cli_section *u,
+                                 const catana_cli_sag_envelope *e,
+                                 int standalone, catana_cli_text *out,
+                                 char *message);
+
 /* A thermal time series (for catana thermal, issue 6): plain arrays of
  * `count` samples; a NULL array leaves its curve (or panel) out, except
  * time_h and temperature_C, which are required. */

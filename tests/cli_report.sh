@@ -42,7 +42,7 @@ grep -Eiq '<script|<link|<img|<iframe|<object|<embed|src=|href=|url\(|@import' "
 others=$(grep -o 'https\?://[^" ]*' "$r" | sort -u | grep -vx 'http://www.w3.org/2000/svg' || true)
 [ -z "$others" ] || fail "report: addresses other than the SVG namespace: $others"
 grep -qiE "$nonumber" "$r" && fail "report: nan or inf: $(grep -oiE ".{30}$nonumber.{10}" "$r" | head -3)"
-[ "$(grep -c '<svg ' "$r")" -eq 5 ] || fail "report: expected 5 figures, found $(grep -c '<svg ' "$r")"
+[ "$(grep -c '<svg ' "$r")" -eq 6 ] || fail "report: expected 6 figures, found $(grep -c '<svg ' "$r")"
 for h in "1. The case" "2. Design" "3. Checks" "4. Static elasticity" \
   "5. Tension band and sag" "6. Natural frequencies" "7. Method and its error" \
   "@media print" "@page"; do

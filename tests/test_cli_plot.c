@@ -462,6 +462,33 @@ static void section_figures_for_the_default(void **state) {
                                  NULL};
   check_svg(&t, ttexts, tseries);
   catana_cli_text_free(&t);
+
+  /* the envelope at mid-span of span 5 is the sag catana tension reports
+   * (the same states, evaluated on another path: the plot's samples) */
+  catana_cli_sag_envelope env;
+  assert_int_equal(
+      catana_cli_sag_envelope_compute(&u, 4, 500.0, &env, message), 0);
+  double mid = catana_section_support_x(&u.in.section, 4) + 27.5;
+  size_t k = 0;
+  while (k < env.count && fabs(env.x_m[k] - mid) > 1e-9)
+    ++k;
+  assert_true(k < env.count);
+  assert_close(-env.nominal_mm[k], 1e3 * tr->nominal_sag_m[4], 1e-9, 1e-3);
+  assert_close(-env.minus_mm[k], 1e3 * tr->minus_sag_m[4], 1e-9, 1e-3);
+  assert_close(-env.plus_mm[k], 1e3 * tr->plus_sag_m[4], 1e-9, 1e-3);
+  /* a lower tension sags more */
+  assert_true(env.minus_mm[k] < env.nominal_mm[k]);
+  assert_true(env.nominal_mm[k] < env.plus_mm[k]);
+  assert_int_equal(catana_cli_plot_sag_envelope(&u, &env, 1, &t, message), 0);
+  const char *const vtexts[] = {"sag envelope of span 5 over the tension band",
+                                "contact-wire height (mm)", NULL};
+  const char *const vseries[] = {"T - 500 N ... T + 500 N", "design tension T",
+                                 "target (pre-sag)", NULL};
+  check_svg(&t, vtexts, vseries);
+  catana_cli_text_free(&t);
+  catana_cli_sag_envelope_free(&env);
+  assert_int_equal(
+      catana_cli_sag_envelope_compute(&u, 10, 500.0, &env, message), -1);
   catana_tension_result_free(tr);
   catana_cli_section_free(&u);
 }
