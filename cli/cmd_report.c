@@ -376,7 +376,8 @@ static int section_design(catana_cli_text *t, const report *r) {
 }
 
 static void check_row(catana_cli_text *t, const char *what, const char *value,
-                      const char *criterion, int pass) {
+                      const char *criterion, int pass, int *failed) {
+  *failed += !pass;
   catana_cli_text_append(t, "<tr><td class=\"l\">");
   esc(t, what);
   catana_cli_text_append(t, "</td><td>");
@@ -389,7 +390,7 @@ static void check_row(catana_cli_text *t, const char *what, const char *value,
 
 /* Weight balance and the design reproduced by an analysis of the design
  * state: the same dropper lengths, solved again as an equilibrium. */
-static int section_checks(catana_cli_text *t, const report *r) {
+static int section_checks(catana_cli_text *t, const report *r, int *failed) {
   const catana_section_design_summary *s = &r->u.sum;
   catana_section_state_summary a;
   catana_section_state_get(r->state, &a);
@@ -418,24 +419,25 @@ static int section_checks(catana_cli_text *t, const report *r) {
   snprintf(val, sizeof val, "%.3e N (%.2e of %.2f N)", sup - w, (sup - w) / w,
            w);
   check_row(t, "weight balance: support forces minus total weight", val,
-            "|difference| < 1e-9 of the weight", fabs(sup - w) < 1e-9 * w);
+            "|difference| < 1e-9 of the weight", fabs(sup - w) < 1e-9 * w,
+            failed);
   snprintf(val, sizeof val, "%.3e N", df);
   snprintf(crit, sizeof crit, "< 1e-6 of the largest force (%.2f N)", fbig);
   check_row(t,
             "design reproduced: largest dropper-force change when the "
             "design state is analysed again",
-            val, crit, df < 1e-6 * fbig);
+            val, crit, df < 1e-6 * fbig, failed);
   snprintf(val, sizeof val, "%.3e mm", dy * 1e3);
   check_row(t,
             "design reproduced: largest distance of the analysed contact "
             "wire from its target at a dropper",
-            val, "< 1e-6 mm", dy * 1e3 < 1e-6);
+            val, "< 1e-6 mm", dy * 1e3 < 1e-6, failed);
   snprintf(val, sizeof val, "%zu", a.slack_count);
   check_row(t, "slack droppers in the design state", val, "none",
-            a.slack_count == 0);
+            a.slack_count == 0, failed);
   snprintf(val, sizeof val, "%zu", s->compressed_count);
   check_row(t, "compressed droppers in the design", val, "none",
-            s->compressed_count == 0);
+            s->compressed_count == 0, failed);
   catana_cli_text_append(t, "</tbody></table>\n");
   return 0;
 }
@@ -628,7 +630,7 @@ static int section_method(catana_cli_text *t, const report *r) {
   return rc;
 }
 
-static int build_html(catana_cli_text *t, const report *r) {
+static int build_html(catana_cli_text *t, const report *r, int *failed) {
   const char *version = catana_cli_version_text();
   size_t vlen = strcspn(version, "\n");
   catana_cli_text_append(t, "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n"
@@ -645,7 +647,7 @@ static int build_html(catana_cli_text *t, const report *r) {
   section_inputs(t, r);
   int st = section_design(t, r);
   if (!st)
-    st = section_checks(t, r);
+    st = section_checks(t, r, failed);
   if (!st)
     st = section_elasticity(t, r);
   if (!st)
@@ -685,8 +687,9 @@ int catana_cli_report(int argc, char **argv) {
     st = compute(&r);
   catana_cli_progress_done();
   catana_cli_text html = {0};
+  int failed = 0;
   if (!st)
-    st = build_html(&html, &r);
+    st = build_html(&html, &r, &failed);
   if (!st && html.failed) {
     catana_cli_error("report: out of memory while writing the report");
     st = CATANA_EXIT_FAILURE;
@@ -701,6 +704,10 @@ int catana_cli_report(int argc, char **argv) {
       st = CATANA_EXIT_USAGE;
     }
   }
+  if (!st && failed)
+    fprintf(stderr, "catana: warning: %s: %d of the report's checks do not "
+                    "pass (section 3 of %s)\n",
+            r.u.c->name, failed, output);
   catana_cli_text_free(&html);
   catana_modes_free(r.modes[0]);
   catana_modes_free(r.modes[1]);

@@ -70,6 +70,12 @@ grep -qF "rigid steady arm" "$tmp/rigid.html" || fail "report seed_rigid.json: w
 "$catana" report "$data/sec_good_unequal.json" --output "$tmp/u.html" 2>"$tmp/u.err" ||
   fail "report sec_good_unequal.json: $(cat "$tmp/u.err")"
 grep -qF "are left out" "$tmp/u.html" || fail "report of a span list: no note on the single-span studies"
+# the checks can fail: a design that needs a compressed dropper does not
+# reproduce (the dropper goes slack); the report says FAIL and warns, exit 0
+"$catana" report "$data/sec_warn_compressed.json" -o "$tmp/c.html" 2>"$tmp/c.err" ||
+  fail "report sec_warn_compressed.json: exit status $?"
+grep -qF 'class="l fail"' "$tmp/c.html" || fail "report of a compressed design: no failed check"
+grep -qF "checks do not pass" "$tmp/c.err" || fail "report of a compressed design: no warning: $(cat "$tmp/c.err")"
 # failures write nothing
 expect 2 "no output file" report
 expect 2 "give one" report -o "$tmp/a.html" --output "$tmp/b.html"
