@@ -8,15 +8,17 @@
 #include "case_thermal.h"
 #include "commands.h"
 #include "default_case.h"
+#include "plot.h"
+#include "plots.h"
 #include "section_run.h"
 #include "solve.h"
 
 const catana_cli_command_text catana_cli_tension_text = {
     "tension",
     "usage: catana tension [CASE.json] [--delta-N dT] "
-    "[--wire contact|messenger|both] [--json]",
+    "[--wire contact|messenger|both] [--json] [--svg FILE]",
     "usage: catana tension [CASE.json] [--delta-N dT] "
-    "[--wire contact|messenger|both] [--json]\n"
+    "[--wire contact|messenger|both] [--json] [--svg FILE]\n"
     "\n"
     "Tension sensitivity of the designed section: the mid-span sag of every\n"
     "span (depth of the contact wire below the registration height at l/2)\n"
@@ -34,6 +36,7 @@ const catana_cli_command_text catana_cli_tension_text = {
     "                    every changed wire (default 500)\n"
     "  --wire W          contact, messenger or both (default both)\n"
     "  --json            print JSON\n"
+    "  --svg FILE        also write a figure of the mid-span sags and bands\n"
     "  -h, --help        this help\n"
     "\n"
     "exit status: 0 success, 1 numerical failure, 2 bad case file or option.\n"};
@@ -171,31 +174,30 @@ static cJSON *result_json(const catana_cli_section *u,
   return o;
 }
 
-/* The band of the case's tensioners (issue 6): dT = friction_N on the wires
- * with a tensioner; none: the defaults stay.  Unequal frictions on both
- * wires cannot be one dT: a usage error. */
+/* The band of the case's tensioners, or a usage error saying why there is
+ * none (see catana_cli_tensioner_band). */
 static int band_from_tensioners(const catana_cli_command_text *text,
                                 const catana_case *c, double *delta, int *wire,
                                 int *from) {
-  const catana_case_termination *ct = &c->thermal->contact_wire;
-  const catana_case_termination *mt = &c->thermal->messenger_wire;
-  int on_c = ct->termination == CATANA_TERMINATION_TENSIONER;
-  int on_m = mt->termination == CATANA_TERMINATION_TENSIONER;
-  if (!on_c && !on_m)
+  catana_tension_wires wires = CATANA_TENSION_BOTH;
+  int b = catana_cli_tensioner_band(c, delta, &wires);
+  if (b == CATANA_CLI_BAND_NONE)
     return 0;
-  if (on_c && on_m && ct->friction_N != mt->friction_N)
+  if (b == CATANA_CLI_BAND_UNEQUAL)
     return catana_cli_usage_error(
         text, "%s: the tensioners' friction differs (contact wire %g N, "
               "messenger %g N); one band cannot be taken from both: give "
               "--delta-N and --wire",
-        c->source, ct->friction_N, mt->friction_N);
-  *delta = on_c ? ct->friction_N : mt->friction_N;
-  *wire = on_c && on_m ? 2 : (on_c ? 0 : 1);
-  if (!(*delta > 0.0))
+        c->source, c->thermal->contact_wire.friction_N,
+        c->thermal->messenger_wire.friction_N);
+  if (b == CATANA_CLI_BAND_NO_FRICTION)
     return catana_cli_usage_error(
         text, "%s: the tensioners have no friction (friction_N 0): the "
               "tension does not wander; give --delta-N for a band",
         c->source);
+  *wire = wires == CATANA_TENSION_BOTH ? 2
+          : wires == CATANA_TENSION_CONTACT ? 0
+                                            : 1;
   *from = 1;
   return 0;
 }
@@ -204,9 +206,10 @@ int catana_cli_tension(int argc, char **argv) {
   const catana_cli_command_text *text = &catana_cli_tension_text;
   catana_cli_option opts[] = {{"--delta-N", "dT", 0, NULL},
                               {"--wire", "contact|messenger|both", 0, NULL},
-                              {"--json", NULL, 0, NULL}};
+                              {"--json", NULL, 0, NULL},
+                              {"--svg", "FILE", 0, NULL}};
   const char *path = NULL;
-  int st = catana_cli_parse_options(text, argc, argv, opts, 3, &path);
+  int st = catana_cli_parse_options(text, argc, argv, opts, 4, &path);
   if (st >= 0)
     return st;
   double delta = 500.0;
@@ -272,6 +275,17 @@ int catana_cli_tension(int argc, char **argv) {
       catana_cli_error("tension: out of memory while formatting the output");
       st = CATANA_EXIT_FAILURE;
     }
+  }
+  if (!st && opts[3].given) {
+    catana_cli_text svg = {0};
+    char message[CATANA_ERROR_MESSAGE_SIZE];
+    if (catana_cli_plot_tension(r, 1, &svg, message)) {
+      catana_cli_error("tension: --svg: %s", message);
+      st = CATANA_EXIT_FAILURE;
+    } else {
+      st = catana_plot_write_file("tension", opts[3].value, &svg);
+    }
+    catana_cli_text_free(&svg);
   }
   if (!st)
     st = catana_cli_text_write(&out, stdout);

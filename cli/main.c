@@ -35,6 +35,7 @@ static const char help[] =
     "                temperature\n"
     "  adjust        dropper length changes from a survey of wire heights\n"
     "  tolerance     wire height spread from random dropper cut errors\n"
+    "  report        one self-contained HTML report of a case (-o FILE)\n"
     "  help [COMMAND]\n"
     "\n"
     "Without CASE.json a command runs the seed benchmark (the paper's 55 m\n"
@@ -63,6 +64,7 @@ static const command commands[] = {
     {"install-table", catana_cli_install_table, &catana_cli_install_table_text},
     {"adjust", catana_cli_adjust, &catana_cli_adjust_text},
     {"tolerance", catana_cli_tolerance, &catana_cli_tolerance_text},
+    {"report", catana_cli_report, &catana_cli_report_text},
 };
 #define COMMAND_COUNT (sizeof commands / sizeof commands[0])
 

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "case_thermal.h"
 #include "default_case.h"
 #include "solve.h"
 
@@ -86,4 +87,26 @@ int catana_cli_parse_real(const catana_cli_command_text *text,
         name, value, what, min_open ? ">" : ">=", min, max);
   *out = v;
   return 0;
+}
+
+int catana_cli_tensioner_band(const catana_case *c, double *delta_N,
+                              catana_tension_wires *wires) {
+  if (!c->thermal)
+    return CATANA_CLI_BAND_NONE;
+  const catana_case_termination *ct = &c->thermal->contact_wire;
+  const catana_case_termination *mt = &c->thermal->messenger_wire;
+  int on_c = ct->termination == CATANA_TERMINATION_TENSIONER;
+  int on_m = mt->termination == CATANA_TERMINATION_TENSIONER;
+  if (!on_c && !on_m)
+    return CATANA_CLI_BAND_NONE;
+  if (on_c && on_m && ct->friction_N != mt->friction_N)
+    return CATANA_CLI_BAND_UNEQUAL;
+  double d = on_c ? ct->friction_N : mt->friction_N;
+  if (!(d > 0.0))
+    return CATANA_CLI_BAND_NO_FRICTION;
+  *delta_N = d;
+  *wires = on_c && on_m ? CATANA_TENSION_BOTH
+           : on_c       ? CATANA_TENSION_CONTACT
+                        : CATANA_TENSION_MESSENGER;
+  return CATANA_CLI_BAND_OK;
 }

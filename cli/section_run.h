@@ -30,4 +30,18 @@ int catana_cli_parse_real(const catana_cli_command_text *text,
                           int min_open, double max, const char *what,
                           double *out);
 
+/* The tension band of the case's balance-weight tensioners (issue 6):
+ * dT = friction_N on the wires that have one.  BAND_OK fills *delta_N and
+ * *wires; NONE: no thermal block or no tensioner; UNEQUAL: both wires on
+ * tensioners with different frictions (no single dT); NO_FRICTION: the
+ * friction is 0 (no band). */
+enum {
+  CATANA_CLI_BAND_OK = 0,
+  CATANA_CLI_BAND_NONE,
+  CATANA_CLI_BAND_UNEQUAL,
+  CATANA_CLI_BAND_NO_FRICTION
+};
+int catana_cli_tensioner_band(const catana_case *c, double *delta_N,
+                              catana_tension_wires *wires);
+
 #endif
