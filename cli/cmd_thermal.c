@@ -11,6 +11,8 @@
 
 #include "case_thermal.h"
 #include "commands.h"
+#include "plot.h"
+#include "plots.h"
 #include "section_run.h"
 #include "solve.h"
 #include "temperature_csv.h"
@@ -18,9 +20,9 @@
 const catana_cli_command_text catana_cli_thermal_text = {
     "thermal",
     "usage: catana thermal [CASE.json] [--temperature FILE.csv] [--span K] "
-    "[--json] [--csv DIR]",
+    "[--json] [--csv DIR] [--svg FILE]",
     "usage: catana thermal [CASE.json] [--temperature FILE.csv] [--span K] "
-    "[--json] [--csv DIR]\n"
+    "[--json] [--csv DIR] [--svg FILE]\n"
     "\n"
     "Temperature and tensioning of a tensioning section (the case's\n"
     "\"thermal\" block): over a temperature history, the tension of each\n"
@@ -41,6 +43,10 @@ const catana_cli_command_text catana_cli_thermal_text = {
     "  --span K          span number, from 1 (default: the middle span)\n"
     "  --json            print JSON (summary and the whole series)\n"
     "  --csv DIR         also write DIR/thermal.csv (the series)\n"
+    "  --svg FILE        also write a figure: temperature, the tension with\n"
+    "                    and without the tensioner, the counterweight and\n"
+    "                    the sag with its band (the contact wire, or the\n"
+    "                    messenger when only it has a tensioner)\n"
     "  -h, --help        this help\n"
     "\n"
     "exit status: 0 success, 1 numerical failure, 2 bad case file, CSV file\n"
@@ -555,14 +561,59 @@ static int write_thermal_csv(const char *dir, const thermal_case *t,
   return CATANA_EXIT_OK;
 }
 
+/* The figure of the history: the wire with a tensioner (the contact wire
+ * first), its tension with and without it, its counterweight, the sag. */
+static int write_thermal_svg(const char *path, const thermal_case *t,
+                             const thermal_run *r) {
+  int i = !is_tensioner(&t->w[0]) && is_tensioner(&t->w[1]);
+  double lo, hi;
+  range(r->sag_m, r->n, &lo, &hi);
+  double *mm = malloc(3 * r->n * sizeof(double));
+  if (!mm) {
+    catana_cli_error("thermal: --svg: out of memory");
+    return CATANA_EXIT_FAILURE;
+  }
+  for (size_t k = 0; k < r->n; ++k) {
+    mm[k] = r->sag_m[k] * 1e3;
+    mm[r->n + k] = lo * 1e3;
+    mm[2 * r->n + k] = hi * 1e3;
+  }
+  char title[160];
+  snprintf(title, sizeof title, "%s: %s, mid-span sag of span %zu",
+           t->u.c->name, wire_label[i], r->span + 1);
+  catana_cli_thermal_plot d = {title,
+                               r->n,
+                               r->time_h,
+                               r->temp_C,
+                               r->s[i],
+                               r->sf[i],
+                               is_tensioner(&t->w[i]) ? r->h[i] : NULL,
+                               mm + r->n,
+                               mm + 2 * r->n,
+                               mm};
+  catana_cli_text svg = {0};
+  char message[CATANA_ERROR_MESSAGE_SIZE];
+  int st;
+  if (catana_cli_plot_thermal(&d, 1, &svg, message)) {
+    catana_cli_error("thermal: --svg: %s", message);
+    st = CATANA_EXIT_FAILURE;
+  } else {
+    st = catana_plot_write_file("thermal", path, &svg);
+  }
+  catana_cli_text_free(&svg);
+  free(mm);
+  return st;
+}
+
 int catana_cli_thermal(int argc, char **argv) {
   const catana_cli_command_text *text = &catana_cli_thermal_text;
   catana_cli_option opts[] = {{"--temperature", "FILE.csv", 0, NULL},
                               {"--span", "K", 0, NULL},
                               {"--json", NULL, 0, NULL},
-                              {"--csv", "DIR", 0, NULL}};
+                              {"--csv", "DIR", 0, NULL},
+                              {"--svg", "FILE", 0, NULL}};
   const char *path = NULL;
-  int st = catana_cli_parse_options(text, argc, argv, opts, 4, &path);
+  int st = catana_cli_parse_options(text, argc, argv, opts, 5, &path);
   if (st >= 0)
     return st;
   size_t span = 0;
@@ -603,6 +654,8 @@ int catana_cli_thermal(int argc, char **argv) {
   }
   if (!st && opts[3].given)
     st = write_thermal_csv(opts[3].value, &t, &r);
+  if (!st && opts[4].given)
+    st = write_thermal_svg(opts[4].value, &t, &r);
   if (!st) {
     const cJSON *w;
     cJSON_ArrayForEach(w, r.warnings)

@@ -161,4 +161,16 @@ expect 2 "$tmp/ratio.json: thermal.contact_wire.ratio" tension "$tmp/ratio.json"
 ok nh thermal "$tmp/height.json"
 expect 2 "thermal.contact_wire.counterweight_height_m: missing; required by install-table" install-table "$tmp/height.json"
 
+# --svg: the figure of the history, stdout unchanged
+ok sv thermal --svg "$tmp/thermal.svg"
+cmp -s "$tmp/d.out" "$tmp/sv.out" || fail "thermal --svg changed stdout"
+head -2 "$tmp/thermal.svg" | grep -q '^<svg xmlns="http://www.w3.org/2000/svg"' || fail "thermal --svg: not an SVG"
+tail -1 "$tmp/thermal.svg" | grep -q '</svg>' || fail "thermal --svg: not closed"
+for k in "wire temperature" "with tensioner" "without tensioner (fixed ends)" \
+  "counterweight position" "mid-span sag"; do
+  grep -qF "$k" "$tmp/thermal.svg" || fail "thermal --svg lacks '$k'"
+done
+grep -qiE '(nan|inf)[^a-z]' "$tmp/thermal.svg" && fail "thermal --svg: nan or inf"
+expect 2 "thermal: --svg" thermal --svg "$tmp/no/such/dir/t.svg"
+
 finish cli_thermal
