@@ -256,6 +256,94 @@ static const char *bound_text(bound b) {
   }
 }
 
+/* ---- documented limits (docs/limits.md) --------------------------------- */
+
+/* The range each number key accepts beyond its sign, by key path with the
+ * array indices removed ("spans[2].length_m" -> "spans.length_m").  The
+ * limits keep every case inside what the solvers were tested on and what a
+ * double holds with room to spare; docs/limits.md says why each is there.
+ * A key not listed here has no limit beyond its sign and finiteness. */
+typedef struct {
+  const char *path;
+  double min, max; /* inclusive */
+  int zero_ok;     /* 0 is also accepted (min applies to the rest) */
+  const char *unit;
+} key_limit;
+
+static const key_limit key_limits[] = {
+    {"gravity_m_s2", 0.0, 100.0, 0, "m/s^2"},
+    {"span_length_m", CATANA_CASE_SPAN_MIN_M, CATANA_CASE_SPAN_MAX_M, 0, "m"},
+    {"spans.length_m", CATANA_CASE_SPAN_MIN_M, CATANA_CASE_SPAN_MAX_M, 0, "m"},
+    {"encumbrance_m", 0.0, 20.0, 0, "m"},
+    {"contact_wire.mass_kg_m", 0.0, 100.0, 0, "kg/m"},
+    {"messenger_wire.mass_kg_m", 0.0, 100.0, 0, "kg/m"},
+    {"contact_wire.tension_N", 0.0, 1e7, 0, "N"},
+    {"messenger_wire.tension_N", 0.0, 1e7, 0, "N"},
+    {"contact_wire.bending_stiffness_Nm2", 0.0, 1e9, 0, "N m^2"},
+    {"messenger_wire.bending_stiffness_Nm2", 0.0, 1e9, 0, "N m^2"},
+    {"contact_wire.area_mm2", 0.0, 1e5, 0, "mm^2"},
+    {"messenger_wire.area_mm2", 0.0, 1e5, 0, "mm^2"},
+    {"contact_wire.youngs_modulus_Pa", 0.0, 1e13, 0, "Pa"},
+    {"messenger_wire.youngs_modulus_Pa", 0.0, 1e13, 0, "Pa"},
+    {"droppers.presag_mm", -10000.0, 10000.0, 0, "mm"},
+    {"spans.droppers.presag_mm", -10000.0, 10000.0, 0, "mm"},
+    {"droppers.midspan_presag_mm", -10000.0, 10000.0, 0, "mm"},
+    {"spans.droppers.midspan_presag_mm", -10000.0, 10000.0, 0, "mm"},
+    {"droppers.mass_kg_m", 0.0, 100.0, 0, "kg/m"},
+    {"droppers.clamp_mass_contact_kg", 0.0, 1000.0, 0, "kg"},
+    {"droppers.clamp_mass_messenger_kg", 0.0, 1000.0, 0, "kg"},
+    {"droppers.stiffness_N_m", 0.0, 1e12, 0, "N/m"},
+    {"spans.droppers.stiffness_N_m", 0.0, 1e12, 0, "N/m"},
+    {"droppers.axial_rigidity_N", 0.0, 1e12, 0, "N"},
+    {"spans.droppers.axial_rigidity_N", 0.0, 1e12, 0, "N"},
+    {"steady_arm.stiffness_N_m", 0.0, 1e12, 0, "N/m"},
+    {"steady_arm.static_force_N", -1e7, 1e7, 0, "N"},
+    {"messenger_support.stiffness_N_m", 0.0, 1e12, 0, "N/m"},
+    {"solver.element_length_m", 0.01, 1000.0, 1, "m"},
+};
+
+/* `path` without its "[N]" parts, into out (PATH_SIZE). */
+static void strip_indices(char *out, const char *path) {
+  size_t j = 0;
+  for (const char *p = path; *p && j + 1 < PATH_SIZE; ++p) {
+    if (*p == '[') {
+      while (*p && *p != ']')
+        ++p;
+      if (!*p)
+        break;
+      continue;
+    }
+    out[j++] = *p;
+  }
+  out[j] = '\0';
+}
+
+static int check_limit(const reader *r, const char *path, double v) {
+  char key[PATH_SIZE];
+  strip_indices(key, path);
+  for (size_t i = 0; i < sizeof key_limits / sizeof key_limits[0]; ++i) {
+    const key_limit *k = &key_limits[i];
+    if (strcmp(key, k->path) != 0)
+      continue;
+    if ((v >= k->min && v <= k->max) || (k->zero_ok && v == 0.0))
+      return CATANA_OK;
+    char s[VALUE_SIZE], lo[VALUE_SIZE], hi[VALUE_SIZE];
+    format_real(s, v);
+    format_plain(lo, k->min);
+    format_plain(hi, k->max);
+    if (k->min == 0.0)
+      return fail(r, CATANA_ERANGE, path,
+                  "%s is beyond the documented limit; expected at most %s %s "
+                  "(docs/limits.md)",
+                  s, hi, k->unit);
+    return fail(r, CATANA_ERANGE, path,
+                "%s is beyond the documented limits; expected %s%s ... %s %s "
+                "(docs/limits.md)",
+                s, k->zero_ok ? "0 or " : "", lo, hi, k->unit);
+  }
+  return CATANA_OK;
+}
+
 /* A number item: finite and within the bound.  `what` says what is
  * expected, e.g. "the span length in m". */
 static int number_value(const reader *r, const cJSON *item, const char *path,
@@ -274,6 +362,9 @@ static int number_value(const reader *r, const cJSON *item, const char *path,
   if ((b == POSITIVE && !(v > 0.0)) || (b == NON_NEGATIVE && !(v >= 0.0)))
     return fail(r, CATANA_EINVAL, path, "%s is not allowed; expected %s", s,
                 expected);
+  int st = check_limit(r, path, v);
+  if (st)
+    return st;
   *out = v;
   return CATANA_OK;
 }
@@ -401,6 +492,11 @@ static int read_positions(const reader *r, const cJSON *obj,
   if (n < 1)
     return fail(r, CATANA_EINVAL, path,
                 "[] is empty; expected at least one dropper position");
+  if (n > CATANA_CASE_MAX_DROPPERS)
+    return fail(r, CATANA_ERANGE, path,
+                "%d droppers are beyond the documented limit of %d per span "
+                "(docs/limits.md)",
+                n, CATANA_CASE_MAX_DROPPERS);
   c->dropper_count = (size_t)n;
   c->dropper_position_m = malloc(c->dropper_count * sizeof(double));
   c->target_sag_mm = malloc(c->dropper_count * sizeof(double));
@@ -432,6 +528,20 @@ static int read_positions(const reader *r, const cJSON *obj,
       return fail(r, CATANA_EINVAL, p,
                   "%s is less than positions_m[%zu] = %s; positions must be "
                   "strictly increasing",
+                  s, i - 1, q);
+    }
+    /* 1 mm as written in the file: 27.501 - 27.5 is 0.00099999... */
+    const double gap = CATANA_CASE_MIN_GAP_M * (1.0 - 1e-9);
+    if (x < gap || c->length_m - x < gap)
+      return fail(r, CATANA_ERANGE, p,
+                  "%s is closer than 1 mm to a support of the span (0, %s); "
+                  "the documented limit is 1 mm (docs/limits.md)",
+                  s, l);
+    if (i > 0 && x - c->dropper_position_m[i - 1] < gap) {
+      format_real(q, c->dropper_position_m[i - 1]);
+      return fail(r, CATANA_ERANGE, p,
+                  "%s is closer than 1 mm to positions_m[%zu] = %s; droppers "
+                  "must be at least 1 mm apart (docs/limits.md)",
                   s, i - 1, q);
     }
     c->dropper_position_m[i] = x;
@@ -861,6 +971,51 @@ static int read_messenger(const reader *r, const cJSON *root,
   return st;
 }
 
+/* Limits that involve several keys: k l of each wire on the shortest span,
+ * the droppers of the whole section, the number of cubic elements. */
+static int check_case_limits(const reader *r, const catana_case *c) {
+  double shortest = HUGE_VAL, total_length = 0.0;
+  size_t droppers = 0;
+  for (size_t k = 0; k < c->span_count; ++k) {
+    shortest = fmin(shortest, c->spans[k].length_m);
+    total_length += c->spans[k].length_m;
+    droppers += c->spans[k].dropper_count;
+  }
+  if (droppers > CATANA_CASE_MAX_SECTION_DROPPERS)
+    return fail(r, CATANA_ERANGE, "spans",
+                "%zu droppers over %zu spans are beyond the documented limit "
+                "of %d in a section (docs/limits.md)",
+                droppers, c->span_count, CATANA_CASE_MAX_SECTION_DROPPERS);
+  const char *names[2] = {"contact_wire", "messenger_wire"};
+  const catana_case_wire *w[2] = {&c->contact_wire, &c->messenger_wire};
+  for (int i = 0; i < 2; ++i) {
+    double kl = shortest * sqrt(w[i]->tension_N / w[i]->bending_stiffness_Nm2);
+    if (!(kl >= CATANA_CASE_MIN_KL)) {
+      char p[PATH_SIZE], t[VALUE_SIZE], ei[VALUE_SIZE], l[VALUE_SIZE];
+      join_key(p, names[i], "tension_N");
+      format_real(t, w[i]->tension_N);
+      format_plain(ei, w[i]->bending_stiffness_Nm2);
+      format_plain(l, shortest);
+      return fail(r, CATANA_ERANGE, p,
+                  "%s with bending_stiffness_Nm2 %s over a %s m span gives "
+                  "k l = l sqrt(T / EI) = %.3g, below the documented limit "
+                  "0.5: so close to a pure beam the exact solution loses its "
+                  "digits (docs/limits.md)",
+                  t, ei, l, kl);
+    }
+  }
+  if (c->method_fem && c->element_length_m > 0.0 &&
+      total_length / c->element_length_m > CATANA_CASE_MAX_ELEMENTS) {
+    char e[VALUE_SIZE];
+    format_real(e, c->element_length_m);
+    return fail(r, CATANA_ERANGE, "solver.element_length_m",
+                "%s m over a %.6g m section gives more than %d elements "
+                "per wire, beyond the documented limit (docs/limits.md)",
+                e, total_length, CATANA_CASE_MAX_ELEMENTS);
+  }
+  return CATANA_OK;
+}
+
 static int read_case(const reader *r, const cJSON *root, const char *fallback,
                      catana_case *c) {
   int st = check_object(r, root, "", top_keys, COUNT(top_keys));
@@ -910,6 +1065,8 @@ static int read_case(const reader *r, const cJSON *root, const char *fallback,
     st = read_messenger(r, root, c);
   if (!st)
     st = read_solver(r, root, c);
+  if (!st)
+    st = check_case_limits(r, c);
   return st;
 }
 
@@ -989,6 +1146,28 @@ static int is_blank(const char *s) {
   return 1;
 }
 
+/* Depth of [ and { (outside strings) reached before `offset`. */
+static size_t nesting_depth(const char *s, size_t offset) {
+  size_t depth = 0, deepest = 0;
+  int in_string = 0;
+  for (size_t i = 0; i < offset && s[i]; ++i) {
+    if (in_string) {
+      if (s[i] == '\\' && s[i + 1])
+        ++i;
+      else if (s[i] == '"')
+        in_string = 0;
+    } else if (s[i] == '"') {
+      in_string = 1;
+    } else if (s[i] == '[' || s[i] == '{') {
+      if (++depth > deepest)
+        deepest = depth;
+    } else if ((s[i] == ']' || s[i] == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
 static int parse_json(const reader *r, const char *text, cJSON **root) {
   size_t n = strlen(text);
   char *copy = malloc(n + 1);
@@ -1015,6 +1194,13 @@ static int parse_json(const reader *r, const char *text, cJSON **root) {
   if (!*root) {
     size_t offset = end && end >= copy ? (size_t)(end - copy) : 0;
     line_column(copy, offset, &line, &column);
+    if (nesting_depth(copy, offset + 1) >= CJSON_NESTING_LIMIT) {
+      free(copy);
+      return fail(r, CATANA_EINVAL, NULL,
+                  "not valid JSON: arrays or objects nested deeper than %d "
+                  "levels at line %zu, column %zu; a case file needs at most 5",
+                  CJSON_NESTING_LIMIT, line, column);
+    }
     char near[40];
     snippet(near, sizeof near, copy, offset < n ? offset : n);
     free(copy);

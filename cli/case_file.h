@@ -24,6 +24,15 @@
 /* Files larger than this are refused (CATANA_ERANGE) before parsing. */
 #define CATANA_CASE_FILE_MAX_BYTES ((size_t)16 * 1024 * 1024)
 
+/* Documented limits (docs/limits.md); beyond them CATANA_ERANGE (exit 2). */
+#define CATANA_CASE_SPAN_MIN_M 1.0       /* span length */
+#define CATANA_CASE_SPAN_MAX_M 1000.0
+#define CATANA_CASE_MAX_DROPPERS 1000    /* per span */
+#define CATANA_CASE_MAX_SECTION_DROPPERS 20000 /* over all spans */
+#define CATANA_CASE_MIN_GAP_M 1e-3       /* dropper to dropper or support */
+#define CATANA_CASE_MIN_KL 0.5           /* l sqrt(T / EI) of each wire */
+#define CATANA_CASE_MAX_ELEMENTS 1000000 /* cubic elements per wire */
+
 typedef struct {
   double mass_kg_m;
   double tension_N;

@@ -70,10 +70,11 @@ expect 2 "cannot read" droppers "$tmp"
 expect 2 "cannot create the directory" droppers --csv "$tmp/plain-file"
 expect 2 "cannot create the directory" droppers --csv "$tmp/plain-file/sub"
 
-# A numerical failure is exit 1 with the library's message.
-expect 1 "singular or ill-conditioned" convergence "$data/bad_close_droppers.json"
+# A numerical failure is exit 1 with the library's message: three droppers
+# 1 mm apart next to a rigid steady arm leave 5 modes no way to tell them apart.
+expect 1 "singular or ill-conditioned" droppers "$data/singular_modal.json"
 # ... while the frequencies of the same wires do not depend on the droppers.
-"$catana" modes --count 2 "$data/bad_close_droppers.json" >/dev/null 2>&1 ||
+"$catana" modes --count 2 "$data/singular_modal.json" >/dev/null 2>&1 ||
   fail "catana modes failed on a case whose only fault is the dropper spacing"
 
 finish cli_errors
