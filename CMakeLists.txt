@@ -12,6 +12,7 @@ endif()
 option(CATANA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CATANA_TESTS "Build the test suite" ON)
 option(CATANA_BENCH "Build the benchmark program" ON)
+option(CATANA_FUZZ "Build the libFuzzer target fuzz/ (clang only; make fuzz)" OFF)
 
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
@@ -24,6 +25,11 @@ set(CATANA_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conver
     -Wstrict-prototypes -Wmissing-prototypes -Wundef -Wcast-qual -Wvla -Werror)
 if(CATANA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(CATANA_FUZZ)
+  # every object is instrumented for coverage; only fuzz_case links libFuzzer
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -70,6 +76,10 @@ if(CATANA_BENCH)
     target_include_directories(catana-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
     target_link_libraries(catana-bench PRIVATE catana_static)
   endif()
+endif()
+
+if(CATANA_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(CATANA_TESTS)

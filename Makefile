@@ -1,10 +1,13 @@
 # catana: the two set-up commands are `make run` and `make test`.
 BUILD ?= build
 SANITIZE_BUILD ?= build-sanitize
+FUZZ_BUILD ?= build-fuzz
+VALGRIND_BUILD ?= build-valgrind
+FUZZ_SECONDS ?= 60
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 
-.PHONY: all build deps run test sanitize bench install clean
+.PHONY: all build deps run test sanitize fuzz valgrind bench install clean
 
 all: build
 
@@ -30,6 +33,18 @@ sanitize: deps
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS)
 
+# The libFuzzer target (fuzz/) for FUZZ_SECONDS, seeded from examples/ and
+# the test case files; new inputs go to $(FUZZ_BUILD)/corpus, findings to
+# $(FUZZ_BUILD)/crash-*.  Exit status non-zero on any finding.
+fuzz: deps
+	@scripts/install-deps.sh clang libclang-rt-14-dev
+	CC=clang cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCATANA_FUZZ=ON -DCATANA_TESTS=OFF -DCATANA_BENCH=OFF
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_case
+	mkdir -p $(FUZZ_BUILD)/corpus
+	$(FUZZ_BUILD)/fuzz/fuzz_case -max_total_time=$(FUZZ_SECONDS) \
+	  -timeout=20 -rss_limit_mb=2048 -max_len=16384 -dict=fuzz/case.dict -print_final_stats=1 \
+	  -artifact_prefix=$(FUZZ_BUILD)/ $(FUZZ_BUILD)/corpus examples tests/data tests/data/fuzz
+
 bench: deps build
 	$(BUILD)/catana-bench
 
@@ -37,4 +52,4 @@ install: build
 	cmake --install $(BUILD)
 
 clean:
-	rm -rf $(BUILD) $(SANITIZE_BUILD)
+	rm -rf $(BUILD) $(SANITIZE_BUILD) $(FUZZ_BUILD) $(VALGRIND_BUILD)

@@ -30,3 +30,11 @@ foreach(script ${CATANA_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME ${name} COMMAND bash ${script} $<TARGET_FILE:catana> ${PROJECT_SOURCE_DIR})
 endforeach()
+
+# The fuzz target's inputs replayed without libFuzzer: the crashers it found
+# (tests/data/fuzz/), the examples and every test case file.
+add_executable(fuzz_replay ${PROJECT_SOURCE_DIR}/fuzz/fuzz_case.c ${PROJECT_SOURCE_DIR}/fuzz/replay_main.c)
+target_compile_options(fuzz_replay PRIVATE ${CATANA_WARNINGS})
+target_link_libraries(fuzz_replay PRIVATE catana_cli_objects)
+add_test(NAME fuzz_replay COMMAND fuzz_replay ${PROJECT_SOURCE_DIR}/tests/data/fuzz
+  ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/tests/data)

@@ -1,0 +1,86 @@
+/* libFuzzer target: bytes -> the case reader -> the solvers.
+ *
+ * Any bytes go to catana_case_parse_text; a case that reads back valid is
+ * solved the way the commands solve it: the single-span design (exact, or
+ * modal), the modes of both wires, and the section design with its design
+ * state.  The sanitizers (address, undefined) and libFuzzer's leak, time and
+ * memory checks catch what goes wrong; an error status is a correct answer.
+ *
+ * Per-input work is bounded so that the fuzzer stays fast: cases beyond
+ * FUZZ_MAX_DROPPERS droppers or FUZZ_MAX_SPANS spans are only read, and the
+ * modal method and the mode count are capped (these limits are well inside
+ * the documented ones; the reader itself is exercised on every input). */
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <catana/design.h>
+#include <catana/modes.h>
+#include <catana/section.h>
+
+#include "case_file.h"
+
+#define FUZZ_MAX_DROPPERS 40
+#define FUZZ_MAX_SPANS 4
+#define FUZZ_MAX_MODES 120
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+static void solve_span(const catana_case *c) {
+  catana_design_input in;
+  catana_case_design_input(c, &in);
+  if (in.modes > FUZZ_MAX_MODES)
+    in.modes = FUZZ_MAX_MODES;
+  if (in.method == CATANA_METHOD_MODAL && in.modes < in.dropper_count)
+    in.modes = in.dropper_count;
+  catana_error err;
+  catana_design_result *r = NULL;
+  if (catana_design_solve(&in, &r, &err) == CATANA_OK)
+    catana_design_result_free(r);
+  catana_span span;
+  if (catana_design_contact_span(&in, &span, &err) == CATANA_OK) {
+    catana_modes *m = NULL;
+    if (catana_modes_compute(&span, 3, &m, &err) == CATANA_OK)
+      catana_modes_free(m);
+  }
+}
+
+static void solve_section(const catana_case *c) {
+  catana_case_section s;
+  catana_error err;
+  if (catana_case_section_input(c, &s, &err) != CATANA_OK)
+    return;
+  catana_section_design *d = NULL;
+  if (catana_section_design_solve(&s.section, &d, &err) == CATANA_OK) {
+    catana_section_state *st = NULL;
+    if (catana_section_analyse(d, NULL, &st, &err) == CATANA_OK)
+      catana_section_state_free(st);
+    catana_section_design_free(d);
+  }
+  catana_case_section_free(&s);
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+  char *text = malloc(size + 1);
+  if (!text)
+    return 0;
+  memcpy(text, data, size);
+  text[size] = '\0';
+  catana_case *c = NULL;
+  catana_error err;
+  if (catana_case_parse_text(text, "fuzz", &c, &err) == CATANA_OK) {
+    size_t droppers = 0;
+    for (size_t k = 0; k < c->span_count; ++k)
+      droppers += c->spans[k].dropper_count;
+    if (droppers <= FUZZ_MAX_DROPPERS && c->span_count <= FUZZ_MAX_SPANS &&
+        !(c->element_length_m > 0.0 && c->element_length_m < 0.5)) {
+      if (c->spans_form == CATANA_CASE_SPANS_NONE && !c->method_fem)
+        solve_span(c);
+      if (c->steady_arm.model != CATANA_STEADY_ARM_PINNED)
+        solve_section(c);
+    }
+    catana_case_free(c);
+  }
+  free(text);
+  return 0;
+}
