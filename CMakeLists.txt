@@ -12,6 +12,7 @@ endif()
 option(CATANA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CATANA_TESTS "Build the test suite" ON)
 option(CATANA_BENCH "Build the benchmark program" ON)
+option(CATANA_VALGRIND "Run every test under valgrind memcheck (make valgrind)" OFF)
 option(CATANA_FUZZ "Build the libFuzzer target fuzz/ (clang only; make fuzz)" OFF)
 
 include(GNUInstallDirs)

@@ -33,6 +33,15 @@ sanitize: deps
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS)
 
+# The tests again, each program under valgrind memcheck (no invalid access,
+# no definite or indirect leak: --error-exitcode).  One OpenBLAS thread, so
+# that valgrind sees the same code path as a test run and runs it faster.
+valgrind: deps
+	@scripts/install-deps.sh valgrind
+	cmake -S . -B $(VALGRIND_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCATANA_VALGRIND=ON -DCATANA_BENCH=OFF
+	cmake --build $(VALGRIND_BUILD) -j $(JOBS)
+	OPENBLAS_NUM_THREADS=1 ctest --test-dir $(VALGRIND_BUILD) --output-on-failure -j $(JOBS) --timeout 1800
+
 # The libFuzzer target (fuzz/) for FUZZ_SECONDS, seeded from examples/ and
 # the test case files; new inputs go to $(FUZZ_BUILD)/corpus, findings to
 # $(FUZZ_BUILD)/crash-*.  Exit status non-zero on any finding.

@@ -876,6 +876,11 @@ static int read_spans_form(const reader *r, const cJSON *root,
       return fail(r, CATANA_EINVAL, "spans",
                   "[] is empty; expected at least one span {\"length_m\": ..., "
                   "\"droppers\": {...}}");
+    if (n > CATANA_CASE_MAX_SPANS)
+      return fail(r, CATANA_ERANGE, "spans",
+                  "%d spans are beyond the documented limit of %d "
+                  "(docs/limits.md)",
+                  n, CATANA_CASE_MAX_SPANS);
     c->spans_form = CATANA_CASE_SPANS_LIST;
     c->span_count = (size_t)n;
     return CATANA_OK;

@@ -1,5 +1,14 @@
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 
+# CATANA_VALGRIND (make valgrind): every test program runs under memcheck; a
+# memory error or a definite or indirect leak makes it exit 99 and fail.
+set(CATANA_TEST_LAUNCHER "")
+if(CATANA_VALGRIND)
+  find_program(VALGRIND valgrind REQUIRED)
+  set(CATANA_TEST_LAUNCHER ${VALGRIND} -q --error-exitcode=99 --leak-check=full
+      --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect)
+endif()
+
 # Every tests/test_*.c is one cmocka program and one ctest test.
 file(GLOB CATANA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
 foreach(src ${CATANA_TEST_SOURCES})
@@ -14,14 +23,14 @@ foreach(src ${CATANA_TEST_SOURCES})
   else()
     target_link_libraries(${name} PRIVATE catana_static PkgConfig::CMOCKA)
   endif()
-  add_test(NAME ${name} COMMAND ${name})
+  add_test(NAME ${name} COMMAND ${CATANA_TEST_LAUNCHER} $<TARGET_FILE:${name}>)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT
     "CATANA_EXAMPLES=${PROJECT_SOURCE_DIR}/examples;CATANA_TESTDATA=${PROJECT_SOURCE_DIR}/tests/data;CATANA_BIN=$<TARGET_FILE:catana>")
 endforeach()
 
 # Command-line tests: shell scripts tests/cli_*.sh, run against the built program.
 file(GLOB CATANA_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli_*.sh)
-if(CATANA_SANITIZE)
+if(CATANA_SANITIZE OR CATANA_VALGRIND)
   # the install test builds a plain program against the installed library,
   # which a sanitizer build cannot link: it runs in the normal build only
   list(FILTER CATANA_CLI_TESTS EXCLUDE REGEX ".*/cli_install\\.sh$")
@@ -29,6 +38,10 @@ endif()
 foreach(script ${CATANA_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME ${name} COMMAND bash ${script} $<TARGET_FILE:catana> ${PROJECT_SOURCE_DIR})
+  if(CATANA_VALGRIND)
+    list(JOIN CATANA_TEST_LAUNCHER " " wrapper)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "CATANA_WRAPPER=${wrapper}")
+  endif()
 endforeach()
 
 # The fuzz target's inputs replayed without libFuzzer: the crashers it found
@@ -36,5 +49,5 @@ endforeach()
 add_executable(fuzz_replay ${PROJECT_SOURCE_DIR}/fuzz/fuzz_case.c ${PROJECT_SOURCE_DIR}/fuzz/replay_main.c)
 target_compile_options(fuzz_replay PRIVATE ${CATANA_WARNINGS})
 target_link_libraries(fuzz_replay PRIVATE catana_cli_objects)
-add_test(NAME fuzz_replay COMMAND fuzz_replay ${PROJECT_SOURCE_DIR}/tests/data/fuzz
+add_test(NAME fuzz_replay COMMAND ${CATANA_TEST_LAUNCHER} $<TARGET_FILE:fuzz_replay> ${PROJECT_SOURCE_DIR}/tests/data/fuzz
   ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/tests/data)

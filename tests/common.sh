@@ -10,6 +10,12 @@ data=$src/tests/data
 examples=$src/examples
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# CATANA_WRAPPER (the valgrind build sets it): run every catana under it.
+if [ -n "${CATANA_WRAPPER:-}" ]; then
+  printf '#!/bin/sh\nexec %s "%s" "$@"\n' "$CATANA_WRAPPER" "$catana" >"$tmp/catana"
+  chmod +x "$tmp/catana"
+  catana=$tmp/catana
+fi
 failures=0
 
 fail() {

@@ -1,0 +1,184 @@
+/* The documented limits of the case file (docs/limits.md): each is accepted
+ * at its edge and refused, with CATANA_ERANGE and a message naming the key
+ * and the value, just beyond it -- including the absurd sizes of issue 5
+ * (a million droppers, 1001 spans, a million modes). */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "case_file.h"
+
+/* A one-span case: the seed wires with the given contact tension and EI,
+ * span length, positions (JSON array text) and solver. */
+static char *case_text(double length_m, const char *positions,
+                       double tension_N, double ei_Nm2, const char *solver) {
+  const char *fmt =
+      "{\"span_length_m\": %.17g, \"encumbrance_m\": 1.2,\n"
+      " \"contact_wire\": {\"mass_kg_m\": 1.35, \"tension_N\": %.17g, "
+      "\"bending_stiffness_Nm2\": %.17g},\n"
+      " \"messenger_wire\": {\"mass_kg_m\": 1.08, \"tension_N\": 16000, "
+      "\"bending_stiffness_Nm2\": 131.7},\n"
+      " \"droppers\": {\"positions_m\": %s, \"midspan_presag_mm\": 0,\n"
+      "   \"mass_kg_m\": 0.117, \"clamp_mass_contact_kg\": 0.195, "
+      "\"clamp_mass_messenger_kg\": 0.165},\n"
+      " \"steady_arm\": {\"model\": \"rigid\"}, \"solver\": %s}\n";
+  size_t n = strlen(fmt) + strlen(positions) + strlen(solver) + 200;
+  char *out = malloc(n);
+  assert_non_null(out);
+  snprintf(out, n, fmt, length_m, tension_N, ei_Nm2, positions, solver);
+  return out;
+}
+
+/* "[a, a + d, ..., ]" with `count` values. */
+static char *positions_text(double first, double step, size_t count) {
+  size_t n = count * 26 + 4, j = 0;
+  char *out = malloc(n);
+  assert_non_null(out);
+  out[j++] = '[';
+  for (size_t i = 0; i < count; ++i)
+    j += (size_t)snprintf(out + j, n - j, "%s%.10g", i ? "," : "",
+                          first + step * (double)i);
+  snprintf(out + j, n - j, "]");
+  return out;
+}
+
+static void expect(const char *text, int status, const char *fragment) {
+  catana_case *c = NULL;
+  catana_error err = {{0}};
+  int st = catana_case_parse_text(text, "case.json", &c, &err);
+  if (st != status)
+    fail_msg("status %d, want %d; message: %s", st, status, err.message);
+  if (fragment && !strstr(err.message, fragment))
+    fail_msg("message lacks '%s': %s", fragment, err.message);
+  if (status == CATANA_OK)
+    assert_non_null(c);
+  else
+    assert_null(c);
+  catana_case_free(c);
+}
+
+static void run(double length_m, const char *positions, double tension_N,
+                double ei, const char *solver, int status,
+                const char *fragment) {
+  char *t = case_text(length_m, positions, tension_N, ei, solver);
+  expect(t, status, fragment);
+  free(t);
+}
+
+static const char *exact = "{\"method\": \"exact\"}";
+
+static void span_length_is_accepted_from_1_to_1000_m(void **state) {
+  (void)state;
+  run(1.0, "[0.25, 0.75]", 22000, 195, exact, CATANA_OK, NULL);
+  run(1000.0, "[250, 750]", 22000, 195, exact, CATANA_OK, NULL);
+  run(0.999, "[0.25, 0.75]", 22000, 195, exact, CATANA_ERANGE,
+      "span_length_m: 0.999 is beyond the documented limits");
+  run(10000.0, "[250, 750]", 22000, 195, exact, CATANA_ERANGE,
+      "span_length_m: 10000.0 is beyond the documented limits");
+}
+
+static void a_million_droppers_are_refused(void **state) {
+  (void)state;
+  char *p = positions_text(0.001, 0.000999, 1000000);
+  run(1000.0, p, 22000, 195, exact, CATANA_ERANGE,
+      "1000000 droppers are beyond the documented limit of 1000 per span");
+  free(p);
+  p = positions_text(0.05, 0.05, 1000);
+  run(55.0, p, 22000, 195, exact, CATANA_OK, NULL);
+  free(p);
+}
+
+static void droppers_1_mm_apart_and_from_a_support_are_accepted(void **state) {
+  (void)state;
+  run(55.0, "[0.001, 0.002, 27.5, 54.999]", 22000, 195, exact, CATANA_OK,
+      NULL);
+  run(55.0, "[0.0009, 27.5]", 22000, 195, exact, CATANA_ERANGE,
+      "0.0009 is closer than 1 mm to a support");
+  run(55.0, "[27.5, 54.9991]", 22000, 195, exact, CATANA_ERANGE,
+      "54.9991 is closer than 1 mm to a support");
+  run(55.0, "[27.5, 27.5009]", 22000, 195, exact, CATANA_ERANGE,
+      "27.5009 is closer than 1 mm to positions_m[0] = 27.5");
+}
+
+static void kl_below_one_half_is_refused(void **state) {
+  (void)state;
+  /* k l = 55 sqrt(T / 195) = 0.5 at T = 195 (0.5 / 55)^2 */
+  double edge = 195.0 * (0.5 / 55.0) * (0.5 / 55.0);
+  run(55.0, "[10, 45]", edge * 1.000001, 195, exact, CATANA_OK, NULL);
+  run(55.0, "[10, 45]", edge * 0.99, 195, exact, CATANA_ERANGE,
+      "contact_wire.tension_N");
+  run(55.0, "[10, 45]", edge * 0.99, 195, exact, CATANA_ERANGE,
+      "below the documented limit 0.5");
+}
+
+static void a_million_modes_are_refused(void **state) {
+  (void)state;
+  run(55.0, "[10, 45]", 22000, 195, "{\"method\": \"modal\", \"modes\": 100000}",
+      CATANA_OK, NULL);
+  run(55.0, "[10, 45]", 22000, 195,
+      "{\"method\": \"modal\", \"modes\": 1000000}", CATANA_EINVAL,
+      "solver.modes: 1000000 is not allowed; expected an integer in [1, 100000]");
+}
+
+static void values_beyond_their_range_are_refused(void **state) {
+  (void)state;
+  run(55.0, "[10, 45]", 1e7, 195, exact, CATANA_OK, NULL);
+  run(55.0, "[10, 45]", 1.5e7, 195, exact, CATANA_ERANGE,
+      "contact_wire.tension_N: 15000000.0 is beyond the documented limit");
+  run(55.0, "[10, 45]", 22000, 2e9, exact, CATANA_ERANGE,
+      "contact_wire.bending_stiffness_Nm2: 2000000000.0 is beyond");
+}
+
+/* 1001 spans of a list, each with one dropper. */
+static void more_than_1000_spans_are_refused(void **state) {
+  (void)state;
+  const char *head =
+      "{\"encumbrance_m\": 1.2,\n"
+      " \"contact_wire\": {\"mass_kg_m\": 1.35, \"tension_N\": 22000, "
+      "\"bending_stiffness_Nm2\": 195},\n"
+      " \"messenger_wire\": {\"mass_kg_m\": 1.08, \"tension_N\": 16000, "
+      "\"bending_stiffness_Nm2\": 131.7},\n"
+      " \"droppers\": {\"mass_kg_m\": 0.117, \"clamp_mass_contact_kg\": 0.195, "
+      "\"clamp_mass_messenger_kg\": 0.165},\n"
+      " \"steady_arm\": {\"model\": \"flexible\"}, \"solver\": {\"method\": "
+      "\"fem\"},\n \"spans\": [";
+  const char *span =
+      "{\"length_m\": 9, \"droppers\": {\"positions_m\": [4.5], "
+      "\"presag_mm\": [0]}}";
+  for (size_t count = 1000; count <= 1001; ++count) {
+    size_t n = strlen(head) + count * (strlen(span) + 1) + 8;
+    char *t = malloc(n);
+    assert_non_null(t);
+    strcpy(t, head);
+    for (size_t i = 0; i < count; ++i) {
+      if (i)
+        strcat(t, ",");
+      strcat(t, span);
+    }
+    strcat(t, "]}");
+    expect(t, count == 1000 ? CATANA_OK : CATANA_ERANGE,
+           count == 1000 ? NULL
+                         : "spans: 1001 spans are beyond the documented limit "
+                           "of 1000");
+    free(t);
+  }
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(span_length_is_accepted_from_1_to_1000_m),
+      cmocka_unit_test(a_million_droppers_are_refused),
+      cmocka_unit_test(droppers_1_mm_apart_and_from_a_support_are_accepted),
+      cmocka_unit_test(kl_below_one_half_is_refused),
+      cmocka_unit_test(a_million_modes_are_refused),
+      cmocka_unit_test(values_beyond_their_range_are_refused),
+      cmocka_unit_test(more_than_1000_spans_are_refused),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
