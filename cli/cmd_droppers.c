@@ -69,14 +69,57 @@ static int apply_overrides(const catana_cli_command_text *text, run *u,
 
 /* ---- warnings ----------------------------------------------------------- */
 
+/* Warn beyond these (docs/limits.md): the solve is refused only below
+ * CATANA_DESIGN_RCOND_MIN (1e-13). */
+#define WARN_CONDITION 1e12
+#define WARN_MODAL_ERROR_PERCENT 1.0
+
+/* The modal method's truncation error, estimated against the exact solution
+ * of the same case: the largest |F_modal - F_exact| in % of the largest
+ * exact force.  Negative when the exact solution is not available. */
+static double modal_error_percent(const run *u) {
+  catana_design_input in = u->in;
+  in.method = CATANA_METHOD_EXACT;
+  catana_design_result *e = NULL;
+  catana_error err;
+  if (catana_design_solve(&in, &e, &err) != CATANA_OK)
+    return -1.0;
+  double worst = 0.0, largest = 0.0;
+  for (size_t i = 0; i < e->dropper_count; ++i) {
+    worst = fmax(worst, fabs(u->r->force_N[i] - e->force_N[i]));
+    largest = fmax(largest, fabs(e->force_N[i]));
+  }
+  catana_design_result_free(e);
+  return largest > 0.0 ? 100.0 * worst / largest : -1.0;
+}
+
 static int collect_warnings(run *u) {
   const catana_design_result *r = u->r;
   u->warnings = cJSON_CreateArray();
   if (!u->warnings)
     return 0;
   int ok = 1;
+  char w[256];
+  if (r->rcond > 0.0 && 1.0 / r->rcond > WARN_CONDITION) {
+    snprintf(w, sizeof w,
+             "the flexibility system has condition number %.3g, beyond "
+             "1e12: the forces may have lost up to %.0f of their 16 digits "
+             "(droppers very close together or to a support?)",
+             1.0 / r->rcond, floor(log10(1.0 / r->rcond)));
+    catana_cli_json_add(u->warnings, NULL, cJSON_CreateString(w), &ok);
+  }
+  if (u->in.method == CATANA_METHOD_MODAL) {
+    double pct = modal_error_percent(u);
+    if (pct > WARN_MODAL_ERROR_PERCENT) {
+      snprintf(w, sizeof w,
+               "modal truncation error estimated at %.2g %% with %zu modes "
+               "(largest difference from the exact solution, in %% of the "
+               "largest force), above 1 %%: use more modes or --method exact",
+               pct, u->in.modes);
+      catana_cli_json_add(u->warnings, NULL, cJSON_CreateString(w), &ok);
+    }
+  }
   for (size_t i = 0; i < r->dropper_count && ok; ++i) {
-    char w[256];
     if (r->compressed && r->compressed[i]) {
       snprintf(w, sizeof w,
                "dropper %zu at %.3f m is compressed: force %.2f N < 0, and a "

@@ -192,6 +192,14 @@ int catana_exact_bc_factor(const catana_span *span, catana_exact_bc *bc,
                        "both ends are vertical springs of zero stiffness: the "
                        "span is free to translate and has no unique static "
                        "solution (the design solver fixes it with the targets)");
+  double kl = catana_span_static_wavenumber(span) * span->beam.length_m;
+  if (!(kl >= CATANA_EXACT_KL_MIN))
+    return catana_fail(err, CATANA_ERANGE,
+                       "k l = l sqrt(tension / EI) = %.3g is below %g: so close "
+                       "to a pure beam the exact solution loses its digits "
+                       "(tension %g N, EI %g N m^2, length %g m)",
+                       kl, CATANA_EXACT_KL_MIN, span->beam.tension_N,
+                       span->beam.bending_stiffness_Nm2, span->beam.length_m);
   bc->span = *span;
   bc->k = catana_span_static_wavenumber(span);
   double row[4][4];

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Valid but suspicious results (issue 5): exit 0, a warning on stderr and in
+# the JSON "warnings" array; a sound case warns about nothing.
+# usage: bash cli_warnings.sh PATH-TO-CATANA SOURCE-DIR
+. "$(dirname "$0")/common.sh"
+
+# warns NAME FRAGMENT ARGS...: exit 0, FRAGMENT on stderr and in "warnings".
+warns() {
+  local name=$1 fragment=$2
+  shift 2
+  "$catana" "$@" --json >"$tmp/$name.out" 2>"$tmp/$name.err"
+  local got=$?
+  [ "$got" -eq 0 ] || fail "$name: exit status $got, want 0: $(cat "$tmp/$name.err")"
+  grep -qF "warning: " "$tmp/$name.err" || fail "$name: no warning on stderr"
+  grep -qF -- "$fragment" "$tmp/$name.err" || fail "$name: stderr lacks '$fragment': $(cat "$tmp/$name.err")"
+  tr -d '\n' <"$tmp/$name.out" | grep -q "\"warnings\":[^]]*$fragment" ||
+    fail "$name: '$fragment' not in the JSON warnings"
+}
+
+# a flexibility system with condition number 3e12 (droppers 1 mm from the supports)
+warns condition "condition number 3.13e+12, beyond 1e12" droppers "$data/warn_condition.json"
+# 20 modes: the first dropper is off by 14 N, 8 % (README)
+warns modal20 "modal truncation error estimated at 8.3 % with 20 modes" \
+  droppers "$examples/seed_rigid.json" --method modal --modes 20
+# a compressed dropper in the design
+warns compressed "dropper 5 at 27.500 m is compressed" droppers "$data/warn_compressed.json"
+
+# 2000 modes are within 1 %, and the exact method on the seed warns about nothing.
+for args in "--method modal --modes 2000" ""; do
+  # shellcheck disable=SC2086
+  "$catana" droppers "$examples/seed_rigid.json" --json $args >"$tmp/quiet.out" 2>"$tmp/quiet.err" ||
+    fail "droppers $args: exit status $?"
+  [ -s "$tmp/quiet.err" ] && fail "droppers $args: unexpected stderr: $(cat "$tmp/quiet.err")"
+  tr -d '\n\t ' <"$tmp/quiet.out" | grep -q '"warnings":\[\]' || fail "droppers $args: warnings not empty"
+done
+
+finish cli_warnings
