@@ -976,13 +976,12 @@ static int read_messenger(const reader *r, const cJSON *root,
   return st;
 }
 
-/* Limits that involve several keys: k l of each wire on the shortest span,
- * the droppers of the whole section, the number of cubic elements. */
+/* Limits that involve several keys: the droppers of the whole section, the
+ * number of cubic elements. */
 static int check_case_limits(const reader *r, const catana_case *c) {
-  double shortest = HUGE_VAL, total_length = 0.0;
+  double total_length = 0.0;
   size_t droppers = 0;
   for (size_t k = 0; k < c->span_count; ++k) {
-    shortest = fmin(shortest, c->spans[k].length_m);
     total_length += c->spans[k].length_m;
     droppers += c->spans[k].dropper_count;
   }
@@ -991,24 +990,6 @@ static int check_case_limits(const reader *r, const catana_case *c) {
                 "%zu droppers over %zu spans are beyond the documented limit "
                 "of %d in a section (docs/limits.md)",
                 droppers, c->span_count, CATANA_CASE_MAX_SECTION_DROPPERS);
-  const char *names[2] = {"contact_wire", "messenger_wire"};
-  const catana_case_wire *w[2] = {&c->contact_wire, &c->messenger_wire};
-  for (int i = 0; i < 2; ++i) {
-    double kl = shortest * sqrt(w[i]->tension_N / w[i]->bending_stiffness_Nm2);
-    if (!(kl >= CATANA_CASE_MIN_KL)) {
-      char p[PATH_SIZE], t[VALUE_SIZE], ei[VALUE_SIZE], l[VALUE_SIZE];
-      join_key(p, names[i], "tension_N");
-      format_real(t, w[i]->tension_N);
-      format_plain(ei, w[i]->bending_stiffness_Nm2);
-      format_plain(l, shortest);
-      return fail(r, CATANA_ERANGE, p,
-                  "%s with bending_stiffness_Nm2 %s over a %s m span gives "
-                  "k l = l sqrt(T / EI) = %.3g, below the documented limit "
-                  "0.5: so close to a pure beam the exact solution loses its "
-                  "digits (docs/limits.md)",
-                  t, ei, l, kl);
-    }
-  }
   if (c->method_fem && c->element_length_m > 0.0 &&
       total_length / c->element_length_m > CATANA_CASE_MAX_ELEMENTS) {
     char e[VALUE_SIZE];

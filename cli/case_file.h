@@ -30,7 +30,6 @@
 #define CATANA_CASE_MAX_DROPPERS 1000    /* per span */
 #define CATANA_CASE_MAX_SECTION_DROPPERS 20000 /* over all spans */
 #define CATANA_CASE_MIN_GAP_M 1e-3       /* dropper to dropper or support */
-#define CATANA_CASE_MIN_KL CATANA_EXACT_KL_MIN /* l sqrt(T / EI), each wire */
 #define CATANA_CASE_MAX_ELEMENTS 1000000 /* cubic elements per wire */
 
 typedef struct {

@@ -106,15 +106,13 @@ static void droppers_1_mm_apart_and_from_a_support_are_accepted(void **state) {
       "27.5009 is closer than 1 mm to positions_m[0] = 27.5");
 }
 
-static void kl_below_one_half_is_refused(void **state) {
+/* No lower limit on the tension beyond > 0: the exact solution switches to
+ * its small-k l basis near the pure beam (test_extremes). */
+static void tiny_tension_is_accepted(void **state) {
   (void)state;
-  /* k l = 55 sqrt(T / 195) = 0.5 at T = 195 (0.5 / 55)^2 */
-  double edge = 195.0 * (0.5 / 55.0) * (0.5 / 55.0);
-  run(55.0, "[10, 45]", edge * 1.000001, 195, exact, CATANA_OK, NULL);
-  run(55.0, "[10, 45]", edge * 0.99, 195, exact, CATANA_ERANGE,
-      "contact_wire.tension_N");
-  run(55.0, "[10, 45]", edge * 0.99, 195, exact, CATANA_ERANGE,
-      "below the documented limit 0.5");
+  run(55.0, "[10, 45]", 1e-9, 195, exact, CATANA_OK, NULL);
+  run(55.0, "[10, 45]", 0.0, 195, exact, CATANA_EINVAL,
+      "contact_wire.tension_N: 0.0 is not allowed");
 }
 
 static void a_million_modes_are_refused(void **state) {
@@ -175,7 +173,7 @@ int main(void) {
       cmocka_unit_test(span_length_is_accepted_from_1_to_1000_m),
       cmocka_unit_test(a_million_droppers_are_refused),
       cmocka_unit_test(droppers_1_mm_apart_and_from_a_support_are_accepted),
-      cmocka_unit_test(kl_below_one_half_is_refused),
+      cmocka_unit_test(tiny_tension_is_accepted),
       cmocka_unit_test(a_million_modes_are_refused),
       cmocka_unit_test(values_beyond_their_range_are_refused),
       cmocka_unit_test(more_than_1000_spans_are_refused),

@@ -1,6 +1,5 @@
 /* Numerical edge cases of issue 5 (docs/limits.md, "Numerical edges"): each
- * gives the right answer against an independent solution or a limit, or is
- * refused with CATANA_ERANGE and a message.
+ * gives the right answer against an independent solution or a limit.
  *
  * The independent reference for a pinned span is its Fourier sine series:
  * with k_n = n pi / l, a load f(x) = sum f_n sin(k_n x) deflects as
@@ -70,27 +69,75 @@ static void very_high_tension_matches_the_sine_series(void **state) {
   }
 }
 
-/* Tension near zero: accepted down to k l = 0.5 with at most 1e-11 error,
- * refused below with a message. */
-static void near_pure_beam_is_exact_down_to_kl_one_half(void **state) {
+/* Tension near zero (k l from 1e-8 to 16, across the switch to the small-k l
+ * basis at 2): to rounding, against the sine series. */
+static void near_pure_beam_matches_the_sine_series(void **state) {
   (void)state;
   const double l = 55.0, EI = 195.0, w = 13.24, F = 100.0, a = 17.3;
-  for (double kl = 0.5; kl <= 8.0; kl *= 2.0) {
+  for (double kl = 1e-8; kl <= 16.0; kl *= 3.0) {
     double P = EI * (kl / l) * (kl / l);
-    int st;
-    double y = exact_pinned(l, EI, P, w, F, a, 26.1, &st);
-    assert_int_equal(st, CATANA_OK);
-    /* EI k^4 dominates: terms fall like 1/n^5 */
-    assert_close(y, pinned_series(l, EI, P, w, F, a, 26.1, 20000), 1e-11, 0.0);
+    for (double x = 5.5; x < l; x += 11.0) {
+      int st;
+      double y = exact_pinned(l, EI, P, w, F, a, x, &st);
+      assert_int_equal(st, CATANA_OK);
+      /* EI k^4 dominates: terms fall like 1/n^5 */
+      assert_close(y, pinned_series(l, EI, P, w, F, a, x, 20000), 1e-12, 0.0);
+    }
   }
-  catana_span s = {{l, EI, EI * 0.49 * 0.49 / (l * l), 1.35},
-                   catana_end_pinned(0.0), catana_end_pinned(0.0)};
-  catana_loads L = {w, 1, &a, &F};
+}
+
+/* The pure beam itself (P l^2 / EI = 1e-16): clamped at both ends under a
+ * uniform weight, y = -w x^2 (l - x)^2 / (24 EI), and the clamped reaction
+ * w l / 2; the same through the design solver, whose rigid steady arm is
+ * that clamp. */
+static void pure_beam_limit_of_a_clamped_span(void **state) {
+  (void)state;
+  const double l = 55.0, EI = 195.0, w = 13.24;
+  catana_span s = {{l, EI, 1e-16 * EI / (l * l), 1.35},
+                   catana_end_clamped(0.0), catana_end_clamped(0.0)};
+  catana_loads L = {w, 0, NULL, NULL};
   catana_deflection *d = NULL;
   catana_error err = {{0}};
-  assert_int_equal(catana_exact_solve(&s, &L, &d, &err), CATANA_ERANGE);
-  assert_null(d);
-  assert_non_null(strstr(err.message, "k l = l sqrt(tension / EI) = 0.49"));
+  assert_int_equal(catana_exact_solve(&s, &L, &d, &err), CATANA_OK);
+  double mid = w * l * l * l * l / (384.0 * EI); /* the mid-span sag */
+  for (double x = 0.0; x <= l; x += 5.0)
+    assert_close(catana_deflection_eval(d, x, 0),
+                 -w * x * x * (l - x) * (l - x) / (24.0 * EI), 1e-13, mid);
+  double left, right;
+  assert_int_equal(catana_deflection_end_forces(d, &left, &right, &err),
+                   CATANA_OK);
+  assert_close(left, w * l / 2.0, 1e-12, 0.0);
+  assert_close(right, w * l / 2.0, 1e-12, 0.0);
+  catana_deflection_free(d);
+}
+
+/* A tiny contact-wire tension through the design, the exact solution
+ * against the section model's finite elements (another code path with its
+ * own small-phi series): the same forces. */
+static void tiny_tension_design_agrees_with_the_section_model(void **state) {
+  (void)state;
+  for (double P = 1.0; P >= 1e-6; P *= 1e-3) {
+    catana_steady_arm arm = {CATANA_STEADY_ARM_RIGID, 0.0, 0.0};
+    catana_design_input in = seed_input(CATANA_STEADY_ARM_RIGID);
+    in.contact_wire.tension_N = P;
+    catana_design_result *r = NULL;
+    catana_error err = {{0}};
+    assert_int_equal(catana_design_solve(&in, &r, &err), CATANA_OK);
+    catana_section_span spans[1];
+    catana_section_support supports[2];
+    catana_section sec = seed_section(spans, supports, 1, arm);
+    sec.contact_wire.tension_N = P;
+    catana_section_design *sd = NULL;
+    int st = catana_section_design_solve(&sec, &sd, &err);
+    if (st)
+      fail_msg("section design: %s", err.message);
+    catana_section_design_summary sum;
+    catana_section_design_get(sd, &sum);
+    for (size_t i = 0; i < 9; ++i)
+      assert_close(sum.droppers[i].force_N, r->force_N[i], 1e-9, 0.0);
+    catana_section_design_free(sd);
+    catana_design_result_free(r);
+  }
 }
 
 /* EI -> 0: the string, y = -w x (l - x) / (2P) + F G(x, a) with
@@ -244,7 +291,9 @@ static void dropper_1_mm_from_a_rigid_support(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(very_high_tension_matches_the_sine_series),
-      cmocka_unit_test(near_pure_beam_is_exact_down_to_kl_one_half),
+      cmocka_unit_test(near_pure_beam_matches_the_sine_series),
+      cmocka_unit_test(pure_beam_limit_of_a_clamped_span),
+      cmocka_unit_test(tiny_tension_design_agrees_with_the_section_model),
       cmocka_unit_test(tiny_bending_stiffness_gives_the_string),
       cmocka_unit_test(spans_5_to_200_m_with_2_to_100_droppers),
       cmocka_unit_test(two_thousand_modes_converge_on_the_exact_forces),

@@ -34,11 +34,6 @@ typedef struct {
 
 typedef struct catana_deflection catana_deflection;
 
-/* The exact solution's smallest k l = l sqrt(P / EI): below it the basis
- * 1, x, e^{-kx}, e^{-k(l-x)} is nearly dependent (a pure beam) and the
- * solution loses about (k l)^-4 of the double's digits, so the exact and
- * modal solvers refuse it with CATANA_ERANGE (docs/limits.md). */
-#define CATANA_EXACT_KL_MIN 0.5
 
 /* Exact static solution.  A span with a rigid mode has no unique static
  * solution: CATANA_ESINGULAR (the design solver fixes the translation with

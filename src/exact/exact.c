@@ -7,7 +7,21 @@
  * g is the free-space fundamental solution of EI y'''' - P y'' = delta: y,
  * y', y'' are continuous across a force and EI y''' jumps by it.  Only four
  * unknowns remain, whatever the number of forces, and every term is bounded
- * for any k l.  The end conditions give a 4x4 system for c1..c4. */
+ * for any k l.  The end conditions give a 4x4 system for c1..c4.
+ *
+ * Near the pure beam (k l < CATANA_EXACT_SMALL_KL) that basis is nearly
+ * dependent -- 1, x, e^{-kx}, e^{-k(l-x)} all tend to lines -- and the
+ * solution would lose about (k l)^-4 of the double's digits.  There the same
+ * solution is written in entire functions of z = k x that tend to the pure
+ * beam's polynomials:
+ *   basis   1, x, x^2 C2(kx), x^3 S3(kx)  (= (cosh kx - 1)/k^2, (sinh kx - kx)/k^3)
+ *   weight  -w x^4 Q4(kx) / EI            (EI y'''' - P y'' = -w)
+ *   force   g_s(r) = |r|^3 S3(k|r|) / (2 EI)  (-> |r|^3 / (12 EI) as k -> 0)
+ * with Sh(z) = sinh z / z, C2 = (cosh z - 1)/z^2, S3 = (sinh z - z)/z^3 and
+ * Q4 = (cosh z - 1 - z^2/2)/z^4 summed as power series (|z| < 2 there).
+ * g_s differs from g by -cosh(k r)/(2Pk), the weight part from the first
+ * form by a homogeneous solution too, so both branches solve the same
+ * problem; the branch follows from k l alone, the same in every call. */
 #include "exact/exact_impl.h"
 
 #include <math.h>
@@ -16,7 +30,54 @@
 
 #include "core/error.h"
 
+int catana_exact_small(double k, double l) {
+  return k * l < CATANA_EXACT_SMALL_KL;
+}
+
+/* Sh, C2, S3, Q4 (and cosh) of z, |z| <= 2: 14 terms leave < 1e-25. */
+typedef struct {
+  double sh, c2, s3, q4, ch;
+} small_fns;
+
+static small_fns small_eval(double z) {
+  double z2 = z * z, t = 1.0; /* z^(2m) / (2m+1)! */
+  small_fns f = {0.0, 0.0, 0.0, 0.0, 0.0};
+  for (int m = 0; m < 14; m++) {
+    double n = 2.0 * m;
+    f.sh += t;
+    f.c2 += t / (n + 2.0);
+    f.s3 += t / ((n + 2.0) * (n + 3.0));
+    f.q4 += t / ((n + 2.0) * (n + 3.0) * (n + 4.0));
+    t *= z2 / ((n + 2.0) * (n + 3.0));
+  }
+  f.ch = 1.0 + z2 * f.c2;
+  return f;
+}
+
+static void small_basis(double k, double x, int d, double out[4]) {
+  small_fns f = small_eval(k * x);
+  out[0] = d == 0 ? 1.0 : 0.0;
+  out[1] = d == 0 ? x : (d == 1 ? 1.0 : 0.0);
+  switch (d) {
+  case 0:
+    out[2] = x * x * f.c2, out[3] = x * x * x * f.s3;
+    break;
+  case 1:
+    out[2] = x * f.sh, out[3] = x * x * f.c2;
+    break;
+  case 2:
+    out[2] = f.ch, out[3] = x * f.sh;
+    break;
+  default:
+    out[2] = k * k * x * f.sh, out[3] = f.ch;
+  }
+}
+
 void catana_exact_basis(double k, double l, double x, int d, double out[4]) {
+  if (catana_exact_small(k, l)) {
+    small_basis(k, x, d, out);
+    return;
+  }
   double e0 = exp(-k * x), e1 = exp(-k * (l - x));
   double kd = 1.0;
   for (int i = 0; i < d; i++)
@@ -29,7 +90,35 @@ void catana_exact_basis(double k, double l, double x, int d, double out[4]) {
 
 static double sgn(double r) { return r > 0.0 ? 1.0 : (r < 0.0 ? -1.0 : 0.0); }
 
-double catana_exact_green_free(double k, double P, double r, int d) {
+/* g_s and its derivatives (small k l), unit upward force. */
+static void small_green(double k, double EI, double r, double g[4]) {
+  double a = fabs(r), s = sgn(r);
+  small_fns f = small_eval(k * a);
+  g[0] = a * a * a * f.s3 / (2.0 * EI);
+  g[1] = s * a * a * f.c2 / (2.0 * EI);
+  g[2] = a * f.sh / (2.0 * EI);
+  g[3] = s * f.ch / (2.0 * EI);
+}
+
+/* -w x^4 Q4(kx) / EI and its derivatives (small k l). */
+static void small_weight(double k, double EI, double w, double x,
+                         double out[4]) {
+  small_fns f = small_eval(k * x);
+  double c = -w / EI;
+  out[0] = c * x * x * x * x * f.q4;
+  out[1] = c * x * x * x * f.s3;
+  out[2] = c * x * x * f.c2;
+  out[3] = c * x * f.sh;
+}
+
+double catana_exact_green_free(const catana_span *span, double k, double r,
+                               int d) {
+  double P = span->beam.tension_N;
+  if (catana_exact_small(k, span->beam.length_m)) {
+    double g[4];
+    small_green(k, span->beam.bending_stiffness_Nm2, r, g);
+    return g[d < 0 ? 0 : (d > 3 ? 3 : d)];
+  }
   double a = fabs(r), e = exp(-k * a);
   switch (d) {
   case 0:
@@ -48,8 +137,11 @@ double catana_exact_load_term(const catana_span *span, double k,
   double P = span->beam.tension_N, l = span->beam.length_m;
   double w = loads ? loads->weight_N_m : 0.0;
   double v = 0.0;
-  /* particular part of the weight: y'' = w / P */
-  if (d == 0)
+  if (catana_exact_small(k, l)) {
+    double W[4];
+    small_weight(k, span->beam.bending_stiffness_Nm2, w, x, W);
+    v = W[d < 0 ? 0 : (d > 3 ? 3 : d)];
+  } else if (d == 0) /* particular part of the weight: y'' = w / P */
     v = w * x * (x - l) / (2.0 * P);
   else if (d == 1)
     v = w * (2.0 * x - l) / (2.0 * P);
@@ -58,7 +150,7 @@ double catana_exact_load_term(const catana_span *span, double k,
   if (loads)
     for (size_t j = 0; j < loads->count; j++)
       v += loads->force_N[j] *
-           catana_exact_green_free(k, P, x - loads->position_m[j], d);
+           catana_exact_green_free(span, k, x - loads->position_m[j], d);
   return v;
 }
 
@@ -68,6 +160,16 @@ static void load_terms_all(const catana_span *span, double k,
                            const catana_loads *loads, double x, double L[4]) {
   double P = span->beam.tension_N, l = span->beam.length_m;
   double w = loads ? loads->weight_N_m : 0.0;
+  if (catana_exact_small(k, l)) {
+    double EI = span->beam.bending_stiffness_Nm2, g[4];
+    small_weight(k, EI, w, x, L);
+    for (size_t j = 0; loads && j < loads->count; j++) {
+      small_green(k, EI, x - loads->position_m[j], g);
+      for (int i = 0; i < 4; i++)
+        L[i] += loads->force_N[j] * g[i];
+    }
+    return;
+  }
   L[0] = w * x * (x - l) / (2.0 * P);
   L[1] = w * (2.0 * x - l) / (2.0 * P);
   L[2] = w / P;
@@ -192,14 +294,6 @@ int catana_exact_bc_factor(const catana_span *span, catana_exact_bc *bc,
                        "both ends are vertical springs of zero stiffness: the "
                        "span is free to translate and has no unique static "
                        "solution (the design solver fixes it with the targets)");
-  double kl = catana_span_static_wavenumber(span) * span->beam.length_m;
-  if (!(kl >= CATANA_EXACT_KL_MIN))
-    return catana_fail(err, CATANA_ERANGE,
-                       "k l = l sqrt(tension / EI) = %.3g is below %g: so close "
-                       "to a pure beam the exact solution loses its digits "
-                       "(tension %g N, EI %g N m^2, length %g m)",
-                       kl, CATANA_EXACT_KL_MIN, span->beam.tension_N,
-                       span->beam.bending_stiffness_Nm2, span->beam.length_m);
   bc->span = *span;
   bc->k = catana_span_static_wavenumber(span);
   double row[4][4];

@@ -23,14 +23,19 @@ int catana_exact_bc_factor(const catana_span *span, catana_exact_bc *bc,
 /* Coefficients c1..c4 of the homogeneous part for the given loads. */
 void catana_exact_bc_coef(const catana_exact_bc *bc, const catana_loads *loads,
                           double coef[4]);
-/* The homogeneous basis 1, x, e^{-kx}, e^{-k(l-x)} (derivative d) at x. */
+/* Below this k l the solution is written in the small-k l basis (exact.c). */
+#define CATANA_EXACT_SMALL_KL 2.0
+int catana_exact_small(double k, double l);
+/* The homogeneous basis 1, x, e^{-kx}, e^{-k(l-x)} (derivative d) at x; for
+ * k l < CATANA_EXACT_SMALL_KL 1, x, (cosh kx - 1)/k^2, (sinh kx - kx)/k^3. */
 void catana_exact_basis(double k, double l, double x, int d, double out[4]);
 /* Particular part of the loads (uniform weight and point forces), derivative
  * d, at x. */
 double catana_exact_load_term(const catana_span *span, double k,
                               const catana_loads *loads, double x, int d);
 /* Green's function part of a unit upward force at xi, derivative d, at x. */
-double catana_exact_green_free(double k, double P, double r, int d);
+double catana_exact_green_free(const catana_span *span, double k, double r,
+                               int d);
 
 typedef enum { CATANA_DEFLECTION_EXACT, CATANA_DEFLECTION_MODAL } catana_deflection_kind;
 
