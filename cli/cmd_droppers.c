@@ -31,6 +31,10 @@ const catana_cli_command_text catana_cli_droppers_text = {
     "  --modes N         modes per wire for the modal method, N >= droppers\n"
     "  -h, --help        this help\n"
     "\n"
+    "Warnings (stderr, and \"warnings\" in JSON): a compressed dropper, a\n"
+    "dropper of length <= 0, a flexibility system with condition number\n"
+    "beyond 1e12, a modal truncation error estimated above 1 %.\n"
+    "\n"
     "exit status: 0 success (warnings go to stderr), 1 numerical failure,\n"
     "2 bad case file or option.\n"};
 

@@ -33,7 +33,8 @@ static const char help[] =
     "Without CASE.json a command runs the seed benchmark (the paper's 55 m\n"
     "span) with a rigid and with a flexible steady arm (design, elasticity\n"
     "and tension: over 10 spans, flexible steady arms).  'catana COMMAND\n"
-    "--help' lists a command's options; docs/cli.md describes the case file.\n"
+    "--help' lists a command's options; 'man catana', docs/cli.md and\n"
+    "docs/case-format.md describe the case file.\n"
     "\n"
     "exit status: 0 success, 1 numerical failure, 2 bad input (case file,\n"
     "key, value or option).\n";

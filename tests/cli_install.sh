@@ -33,4 +33,10 @@ out=$(LD_LIBRARY_PATH="$libdir" "$prefix/use")
 # mid-span sag of a pinned wire, close to the string's q l^2 / (8 P) = 0.22768 m
 echo "$out" | awk '{ if ($1 < -0.2280 || $1 > -0.2270) { print "unexpected sag " $1; exit 1 } }'
 "$prefix/bin/catana" --version | grep -q "catana" || { echo "installed program does not run"; exit 1; }
+# the man page is installed and renders
+man1="$prefix/share/man/man1/catana.1"
+[ -f "$man1" ] || { echo "missing after install: $man1"; exit 1; }
+if command -v man >/dev/null; then
+  MANWIDTH=80 man -l "$man1" 2>/dev/null | grep -q "EXIT STATUS" || { echo "man -l $man1 does not render"; exit 1; }
+fi
 echo "install: ok ($out)"
