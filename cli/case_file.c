@@ -976,14 +976,33 @@ static int read_messenger(const reader *r, const cJSON *root,
   return st;
 }
 
-/* Limits that involve several keys: the droppers of the whole section, the
- * number of cubic elements. */
+/* Limits that involve several keys: k l of each wire on the longest span,
+ * the droppers of the whole section, the number of cubic elements. */
 static int check_case_limits(const reader *r, const catana_case *c) {
-  double total_length = 0.0;
+  double total_length = 0.0, longest = 0.0;
   size_t droppers = 0;
   for (size_t k = 0; k < c->span_count; ++k) {
     total_length += c->spans[k].length_m;
+    longest = fmax(longest, c->spans[k].length_m);
     droppers += c->spans[k].dropper_count;
+  }
+  const char *names[2] = {"contact_wire", "messenger_wire"};
+  const catana_case_wire *w[2] = {&c->contact_wire, &c->messenger_wire};
+  for (int i = 0; i < 2; ++i) {
+    double kl = longest * sqrt(w[i]->tension_N / w[i]->bending_stiffness_Nm2);
+    if (!(kl <= CATANA_CASE_MAX_KL)) {
+      char p[PATH_SIZE], ei[VALUE_SIZE], t[VALUE_SIZE], l[VALUE_SIZE];
+      join_key(p, names[i], "bending_stiffness_Nm2");
+      format_real(ei, w[i]->bending_stiffness_Nm2);
+      format_plain(t, w[i]->tension_N);
+      format_plain(l, longest);
+      return fail(r, CATANA_ERANGE, p,
+                  "%s with tension_N %s over a %s m span gives k l = l "
+                  "sqrt(T / EI) = %.3g, beyond the documented limit 1e10 "
+                  "(the modes are not resolved so close to a string; "
+                  "docs/limits.md)",
+                  ei, t, l, kl);
+    }
   }
   if (droppers > CATANA_CASE_MAX_SECTION_DROPPERS)
     return fail(r, CATANA_ERANGE, "spans",

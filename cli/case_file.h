@@ -31,6 +31,7 @@
 #define CATANA_CASE_MAX_SECTION_DROPPERS 20000 /* over all spans */
 #define CATANA_CASE_MIN_GAP_M 1e-3       /* dropper to dropper or support */
 #define CATANA_CASE_MAX_ELEMENTS 1000000 /* cubic elements per wire */
+#define CATANA_CASE_MAX_KL 1e10          /* l sqrt(T / EI), each wire */
 
 typedef struct {
   double mass_kg_m;

@@ -145,7 +145,7 @@ static void tiny_tension_design_agrees_with_the_section_model(void **state) {
 static void tiny_bending_stiffness_gives_the_string(void **state) {
   (void)state;
   const double l = 55.0, P = 22000.0, w = 13.24, F = 100.0, a = 17.3;
-  for (double EI = 1e-2; EI >= 1e-8; EI *= 1e-3) {
+  for (double EI = 1e-2; EI >= 0.9e-11; EI *= 1e-3) { /* k l up to 2.6e9 */
     for (double x = 3.0; x < l; x += 7.0) {
       int st;
       double y = exact_pinned(l, EI, P, w, F, a, x, &st);
@@ -156,6 +156,30 @@ static void tiny_bending_stiffness_gives_the_string(void **state) {
       double kl = l * sqrt(P / EI);
       assert_close(y, string, 2.0 / kl, 0.0);
     }
+  }
+}
+
+/* At the documented string limit, k l = 1e10, the pinned span's modes are
+ * still the closed form w_n^2 = (EI k_n^4 + P k_n^2) / rhoA, and so they are
+ * from k l = 1e-4 (nearly a pure beam) up. */
+static void modes_from_pure_beam_to_the_string_limit(void **state) {
+  (void)state;
+  const double l = 55.0, P = 22000.0, rhoA = 1.35;
+  for (double kl = 1e-4; kl <= 1.0001e10; kl *= 100.0) {
+    double EI = P * l * l / (kl * kl);
+    catana_span s = {{l, EI, P, rhoA}, catana_end_pinned(0.0),
+                     catana_end_pinned(0.0)};
+    catana_modes *m = NULL;
+    catana_error err = {{0}};
+    int st = catana_modes_compute(&s, 5, &m, &err);
+    if (st)
+      fail_msg("k l = %g: %s", kl, err.message);
+    for (size_t n = 1; n <= 5; ++n) {
+      double k = (double)n * PI / l;
+      double w = sqrt((EI * k * k * k * k + P * k * k) / rhoA);
+      assert_close(catana_modes_omega(m, n - 1), w, 1e-9, 0.0);
+    }
+    catana_modes_free(m);
   }
 }
 
@@ -295,6 +319,7 @@ int main(void) {
       cmocka_unit_test(pure_beam_limit_of_a_clamped_span),
       cmocka_unit_test(tiny_tension_design_agrees_with_the_section_model),
       cmocka_unit_test(tiny_bending_stiffness_gives_the_string),
+      cmocka_unit_test(modes_from_pure_beam_to_the_string_limit),
       cmocka_unit_test(spans_5_to_200_m_with_2_to_100_droppers),
       cmocka_unit_test(two_thousand_modes_converge_on_the_exact_forces),
       cmocka_unit_test(droppers_1_mm_apart_share_the_single_droppers_force),
