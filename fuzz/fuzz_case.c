@@ -2,14 +2,15 @@
  *
  * Any bytes go to catana_case_parse_text; a case that reads back valid is
  * solved the way the commands solve it: the single-span design (exact, or
- * modal), the modes of both wires, and the section design with its design
- * state.  The sanitizers (address, undefined) and libFuzzer's leak, time and
+ * modal), the modes of the contact wire, and the section design with its
+ * design state, a few elasticity stations and a tension change.  The sanitizers (address, undefined) and libFuzzer's leak, time and
  * memory checks catch what goes wrong; an error status is a correct answer.
  *
  * Per-input work is bounded so that the fuzzer stays fast: cases beyond
  * FUZZ_MAX_DROPPERS droppers or FUZZ_MAX_SPANS spans are only read, and the
  * modal method and the mode count are capped (these limits are well inside
  * the documented ones; the reader itself is exercised on every input). */
+#include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -55,6 +56,17 @@ static void solve_section(const catana_case *c) {
     catana_section_state *st = NULL;
     if (catana_section_analyse(d, NULL, &st, &err) == CATANA_OK)
       catana_section_state_free(st);
+    /* a few elasticity stations, and a tension change below both tensions,
+     * as the elasticity and tension commands run them */
+    catana_elasticity_options o = {0, 100.0, c->spans[0].length_m / 4.0};
+    catana_elasticity_result *e = NULL;
+    if (catana_section_elasticity(d, &o, &e, &err) == CATANA_OK)
+      catana_elasticity_result_free(e);
+    double dT = 0.1 * fmin(c->contact_wire.tension_N, c->messenger_wire.tension_N);
+    catana_tension_result *t = NULL;
+    if (catana_section_tension_sensitivity(d, dT, CATANA_TENSION_BOTH, &t,
+                                           &err) == CATANA_OK)
+      catana_tension_result_free(t);
     catana_section_design_free(d);
   }
   catana_case_section_free(&s);
