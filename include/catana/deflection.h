@@ -34,7 +34,6 @@ typedef struct {
 
 typedef struct catana_deflection catana_deflection;
 
-
 /* Exact static solution.  A span with a rigid mode has no unique static
  * solution: CATANA_ESINGULAR (the design solver fixes the translation with
  * the targets; method.md section 4). */
