@@ -111,14 +111,8 @@ static void small_weight(double k, double EI, double w, double x,
   out[3] = c * x * f.sh;
 }
 
-double catana_exact_green_free(const catana_span *span, double k, double r,
-                               int d) {
-  double P = span->beam.tension_N;
-  if (catana_exact_small(k, span->beam.length_m)) {
-    double g[4];
-    small_green(k, span->beam.bending_stiffness_Nm2, r, g);
-    return g[d < 0 ? 0 : (d > 3 ? 3 : d)];
-  }
+/* g and its derivative d (the first form), unit upward force. */
+static double green(double k, double P, double r, int d) {
   double a = fabs(r), e = exp(-k * a);
   switch (d) {
   case 0:
@@ -132,16 +126,34 @@ double catana_exact_green_free(const catana_span *span, double k, double r,
   }
 }
 
+double catana_exact_green_free(const catana_span *span, double k, double r,
+                               int d) {
+  if (catana_exact_small(k, span->beam.length_m)) {
+    double g[4];
+    small_green(k, span->beam.bending_stiffness_Nm2, r, g);
+    return g[d < 0 ? 0 : (d > 3 ? 3 : d)];
+  }
+  return green(k, span->beam.tension_N, r, d);
+}
+
 double catana_exact_load_term(const catana_span *span, double k,
                               const catana_loads *loads, double x, int d) {
   double P = span->beam.tension_N, l = span->beam.length_m;
   double w = loads ? loads->weight_N_m : 0.0;
   double v = 0.0;
   if (catana_exact_small(k, l)) {
-    double W[4];
+    double W[4], g[4];
+    int i = d < 0 ? 0 : (d > 3 ? 3 : d);
     small_weight(k, span->beam.bending_stiffness_Nm2, w, x, W);
-    v = W[d < 0 ? 0 : (d > 3 ? 3 : d)];
-  } else if (d == 0) /* particular part of the weight: y'' = w / P */
+    v = W[i];
+    for (size_t j = 0; loads && j < loads->count; j++) {
+      small_green(k, span->beam.bending_stiffness_Nm2,
+                  x - loads->position_m[j], g);
+      v += loads->force_N[j] * g[i];
+    }
+    return v;
+  }
+  if (d == 0) /* particular part of the weight: y'' = w / P */
     v = w * x * (x - l) / (2.0 * P);
   else if (d == 1)
     v = w * (2.0 * x - l) / (2.0 * P);
@@ -149,8 +161,7 @@ double catana_exact_load_term(const catana_span *span, double k,
     v = w / P;
   if (loads)
     for (size_t j = 0; j < loads->count; j++)
-      v += loads->force_N[j] *
-           catana_exact_green_free(span, k, x - loads->position_m[j], d);
+      v += loads->force_N[j] * green(k, P, x - loads->position_m[j], d);
   return v;
 }
 
