@@ -8,16 +8,6 @@
 # and options are refused.
 # usage: bash cli_analyse.sh PATH-TO-CATANA SOURCE-DIR
 . "$(dirname "$0")/common.sh"
-ok() {
-  local name=$1
-  shift
-  "$catana" "$@" >"$tmp/$name.out" 2>"$tmp/$name.err"
-  local got=$?
-  [ "$got" -eq 0 ] || fail "catana $*: exit status $got: $(cat "$tmp/$name.err")"
-  if grep -qiE '(^|[^a-z])(nan|inf)([^a-z]|$)' "$tmp/$name.out"; then
-    fail "catana $*: nan or inf in the output"
-  fi
-}
 # values NAME KEY: every number under "KEY" in $tmp/NAME.out, one a line.
 values() { awk -v k="\"$2\":" '$1 == k { v = $2; sub(/,$/, "", v); print v }' "$tmp/$1.out"; }
 # check NAME WHAT AWK-PROGRAM FILES...: the program prints "ok" or a reason.

@@ -6,18 +6,6 @@
 # stdout); the tolerance run is reproducible and independent of the threads.
 # usage: bash cli_maintenance.sh PATH-TO-CATANA SOURCE-DIR
 . "$(dirname "$0")/common.sh"
-ok() {
-  local name=$1
-  shift
-  "$catana" "$@" >"$tmp/$name.out" 2>"$tmp/$name.err"
-  local got=$?
-  [ "$got" -eq 0 ] || fail "catana $*: exit status $got: $(cat "$tmp/$name.err")"
-  if grep -qiE '(^|[^a-z])(nan|inf)([^a-z]|$)' "$tmp/$name.out"; then
-    fail "catana $*: nan or inf in the output"
-  fi
-}
-has() { grep -qF -- "$2" "$tmp/$1.out" || fail "$1: output lacks '$2'"; }
-num() { grep -m1 "\"$1\"" "$2" | sed 's/.*:[[:space:]]*//; s/,$//'; }
 # below NAME KEY LIMIT: |value of KEY in NAME.out| <= LIMIT
 below() {
   local v

@@ -5,18 +5,6 @@
 # rigid steady arm's zero elasticity at the support.
 # usage: bash cli_section.sh PATH-TO-CATANA SOURCE-DIR
 . "$(dirname "$0")/common.sh"
-# ok NAME ARGS...: exit 0, output in $tmp/NAME.out, no nan/inf anywhere.
-ok() {
-  local name=$1
-  shift
-  "$catana" "$@" >"$tmp/$name.out" 2>"$tmp/$name.err"
-  local got=$?
-  [ "$got" -eq 0 ] || fail "catana $*: exit status $got: $(cat "$tmp/$name.err")"
-  if grep -qiE '(^|[^a-z])(nan|inf)([^a-z]|$)' "$tmp/$name.out"; then
-    fail "catana $*: nan or inf in the output"
-  fi
-}
-has() { grep -qF -- "$2" "$tmp/$1.out" || fail "$1: output lacks '$2'"; }
 
 # ---- defaults and structure ------------------------------------------------
 ok d design
@@ -87,7 +75,6 @@ grep -q '"span 1, dropper 5' "$tmp/w.out" || fail "compressed dropper: no JSON w
 # ---- one-span section = the span solver ----------------------------------
 ok s1 design --json "$examples/seed_rigid.json"
 ok s2 droppers --json "$examples/seed_rigid.json"
-num() { grep -m1 "\"$1\"" "$2" | sed 's/.*:[[:space:]]*//; s/,$//'; }
 f1=$(num force_N "$tmp/s1.out")
 f2=$(num force_N "$tmp/s2.out")
 awk -v a="$f1" -v b="$f2" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(a != "" && d <= 0.01) }' ||

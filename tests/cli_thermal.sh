@@ -5,19 +5,6 @@
 # block, CSV file, options) with its message and exit status 2.
 # usage: bash cli_thermal.sh PATH-TO-CATANA SOURCE-DIR
 . "$(dirname "$0")/common.sh"
-ok() {
-  local name=$1
-  shift
-  "$catana" "$@" >"$tmp/$name.out" 2>"$tmp/$name.err"
-  local got=$?
-  [ "$got" -eq 0 ] || fail "catana $*: exit status $got: $(cat "$tmp/$name.err")"
-  if grep -qiE '(^|[^a-z])(nan|inf)([^a-z]|$)' "$tmp/$name.out"; then
-    fail "catana $*: nan or inf in the output"
-  fi
-}
-has() { grep -qF -- "$2" "$tmp/$1.out" || fail "$1: output lacks '$2'"; }
-# num KEY FILE: the first number after "KEY": in a JSON output
-num() { grep -m1 "\"$1\"" "$2" | sed 's/.*:[[:space:]]*//; s/,$//'; }
 # close A B REL: |A - B| <= REL |B|
 close() { awk -v a="$1" -v b="$2" -v r="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; m = b < 0 ? -b : b; exit !(a != "" && d <= r * m) }'; }
 

@@ -2,7 +2,7 @@
 # nothing: it reads the two arguments every such test takes,
 #   bash cli_X.sh PATH-TO-CATANA SOURCE-DIR
 # and defines catana, src, data, examples, tmp (removed on exit), fail,
-# expect and finish.
+# expect, ok, has, num and finish.
 set -u
 catana=$1
 src=$2
@@ -38,6 +38,25 @@ expect() {
     fail "catana $*: wrote to stdout on error: $(head -c 200 "$tmp/out")"
   fi
 }
+
+# ok NAME ARGS...: run catana ARGS; exit 0, output in $tmp/NAME.out (stderr
+# in $tmp/NAME.err), no nan/inf anywhere in it.
+ok() {
+  local name=$1
+  shift
+  "$catana" "$@" >"$tmp/$name.out" 2>"$tmp/$name.err"
+  local got=$?
+  [ "$got" -eq 0 ] || fail "catana $*: exit status $got: $(cat "$tmp/$name.err")"
+  if grep -qiE '(^|[^a-z])(nan|inf)([^a-z]|$)' "$tmp/$name.out"; then
+    fail "catana $*: nan or inf in the output"
+  fi
+}
+
+# has NAME TEXT: $tmp/NAME.out holds TEXT.
+has() { grep -qF -- "$2" "$tmp/$1.out" || fail "$1: output lacks '$2'"; }
+
+# num KEY FILE: the first number after "KEY": in a JSON output.
+num() { grep -m1 "\"$1\"" "$2" | sed 's/.*:[[:space:]]*//; s/,$//'; }
 
 # finish NAME: the test's verdict and exit status.
 finish() {
