@@ -13,6 +13,7 @@
 
 #include "case_reader.h"
 #include "case_thermal.h"
+#include "temperature_csv.h"
 
 #define PATH_SIZE 160
 #define VALUE_SIZE 64
@@ -302,7 +303,41 @@ static const key_limit key_limits[] = {
     {"steady_arm.stiffness_N_m", 0.0, 1e12, 0, "N/m"},
     {"steady_arm.static_force_N", -1e7, 1e7, 0, "N"},
     {"messenger_support.stiffness_N_m", 0.0, 1e12, 0, "N/m"},
+    {"steady_arm.mass_kg", 0.0, 1000.0, 0, "kg"},
     {"solver.element_length_m", 0.01, 1000.0, 1, "m"},
+    /* "supports"[i]: the same ranges as the top-level keys they replace */
+    {"supports.encumbrance_m", 0.0, 20.0, 0, "m"},
+    {"supports.contact_height_m", -1000.0, 1000.0, 0, "m"},
+    {"supports.steady_arm.stiffness_N_m", 0.0, 1e12, 0, "N/m"},
+    {"supports.steady_arm.static_force_N", -1e7, 1e7, 0, "N"},
+    {"supports.messenger_support.stiffness_N_m", 0.0, 1e12, 0, "N/m"},
+    /* the wires' expansion and the "thermal" block (case_thermal.c reads
+     * it through catana_case_reader_number, which lands here) */
+    {"contact_wire.thermal_expansion_per_K", 0.0, 1e-3, 0, "1/K"},
+    {"messenger_wire.thermal_expansion_per_K", 0.0, 1e-3, 0, "1/K"},
+    {"thermal.reference_temperature_C", CATANA_TEMPERATURE_CSV_MIN_C,
+     CATANA_TEMPERATURE_CSV_MAX_C, 0, "C"},
+    {"thermal.section_length_m", CATANA_CASE_SPAN_MIN_M,
+     CATANA_CASE_MAX_SPANS * CATANA_CASE_SPAN_MAX_M, 0, "m"},
+    {"thermal.ruling_span_m", CATANA_CASE_SPAN_MIN_M, CATANA_CASE_SPAN_MAX_M, 0,
+     "m"},
+    {"thermal.temperature.min_C", CATANA_TEMPERATURE_CSV_MIN_C,
+     CATANA_TEMPERATURE_CSV_MAX_C, 0, "C"},
+    {"thermal.temperature.max_C", CATANA_TEMPERATURE_CSV_MIN_C,
+     CATANA_TEMPERATURE_CSV_MAX_C, 0, "C"},
+    {"thermal.temperature.hours", 0.0, 10000.0, 0, "h"},
+    {"thermal.contact_wire.ratio", 0.0, 100.0, 0, ""},
+    {"thermal.messenger_wire.ratio", 0.0, 100.0, 0, ""},
+    {"thermal.contact_wire.counterweight_height_m", -100.0, 100.0, 0, "m"},
+    {"thermal.messenger_wire.counterweight_height_m", -100.0, 100.0, 0, "m"},
+    /* the load file of catana analyse --load (same reader, same table): the
+     * bounds of --force-N, and heights as the pre-sag's */
+    {"forces.force_N", -CATANA_CASE_LOAD_MAX_FORCE_N,
+     CATANA_CASE_LOAD_MAX_FORCE_N, 0, "N"},
+    {"support_height_changes.contact_mm", -CATANA_CASE_LOAD_MAX_HEIGHT_MM,
+     CATANA_CASE_LOAD_MAX_HEIGHT_MM, 0, "mm"},
+    {"support_height_changes.messenger_mm", -CATANA_CASE_LOAD_MAX_HEIGHT_MM,
+     CATANA_CASE_LOAD_MAX_HEIGHT_MM, 0, "mm"},
 };
 
 /* `path` without its "[N]" parts, into out (PATH_SIZE). */
@@ -336,13 +371,14 @@ static int check_limit(const reader *r, const char *path, double v) {
     format_plain(hi, k->max);
     if (k->min == 0.0)
       return fail(r, CATANA_ERANGE, path,
-                  "%s is beyond the documented limit; expected at most %s %s "
+                  "%s is beyond the documented limit; expected at most %s%s%s "
                   "(docs/limits.md)",
-                  s, hi, k->unit);
+                  s, hi, k->unit[0] ? " " : "", k->unit);
     return fail(r, CATANA_ERANGE, path,
-                "%s is beyond the documented limits; expected %s%s ... %s %s "
+                "%s is beyond the documented limits; expected %s%s ... %s%s%s "
                 "(docs/limits.md)",
-                s, k->zero_ok ? "0 or " : "", lo, hi, k->unit);
+                s, k->zero_ok ? "0 or " : "", lo, hi, k->unit[0] ? " " : "",
+                k->unit);
   }
   return CATANA_OK;
 }
@@ -1627,6 +1663,18 @@ static int read_tension_change(const reader *r, const cJSON *root,
                                double *out) {
   int st = number_key(r, root, "", key, 0, 0.0, ANY_FINITE,
                       "change of the wire's tension in N", out, NULL);
+  if (!st && *out > CATANA_CASE_LOAD_MAX_TENSION_CHANGE_N) {
+    char s[VALUE_SIZE], hi[VALUE_SIZE];
+    format_real(s, *out);
+    format_plain(hi, CATANA_CASE_LOAD_MAX_TENSION_CHANGE_N);
+    return fail(r, CATANA_ERANGE, key,
+                "%s is beyond the documented limit; expected at most %s N, as "
+                "the option --%s (docs/limits.md)",
+                s, hi,
+                strcmp(key, "contact_tension_change_N") == 0
+                    ? "contact-tension-change-N"
+                    : "messenger-tension-change-N");
+  }
   if (!st && !(tension_N + *out > 0.0)) {
     char s[VALUE_SIZE];
     format_real(s, *out);

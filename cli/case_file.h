@@ -173,6 +173,13 @@ size_t catana_case_edit_distance(const char *a, const char *b, size_t cap);
  * every key optional; spans and supports numbered from 1; forces up
  * positive, on the contact wire; heights up positive. */
 #define CATANA_CASE_LOAD_MAX_FORCES 1000
+/* Documented limits of the load's values (docs/limits.md), shared with the
+ * options of catana analyse: |force_N| (--force-N), |contact_mm| and
+ * |messenger_mm| (10 m, as the pre-sag), and a tension change D <= 1e9 N
+ * (the tension options; from below, T + D > 0 bounds it). */
+#define CATANA_CASE_LOAD_MAX_FORCE_N 1e6
+#define CATANA_CASE_LOAD_MAX_HEIGHT_MM 10000.0
+#define CATANA_CASE_LOAD_MAX_TENSION_CHANGE_N 1e9
 
 typedef struct {
   double contact_tension_change_N;

@@ -118,8 +118,10 @@ static int build_load(const catana_cli_command_text *text,
   if (opts[OPT_FORCE].given) {
     size_t i = from_file, spans = c->span_count, span = (spans + 1) / 2;
     double f = 0.0;
-    if (catana_cli_parse_real(text, "--force-N", opts[OPT_FORCE].value, -1e6,
-                              0, 1e6, "point force in N, up positive", &f))
+    if (catana_cli_parse_real(text, "--force-N", opts[OPT_FORCE].value,
+                              -CATANA_CASE_LOAD_MAX_FORCE_N, 0,
+                              CATANA_CASE_LOAD_MAX_FORCE_N,
+                              "point force in N, up positive", &f))
       return CATANA_EXIT_USAGE;
     if (opts[OPT_SPAN].given &&
         catana_cli_parse_count(text, "--span", opts[OPT_SPAN].value, 1, spans,
@@ -147,7 +149,8 @@ static int build_load(const catana_cli_command_text *text,
   for (int w = 0; w < 2; ++w) {
     const catana_cli_option *o = &opts[OPT_DT_CONTACT + w];
     if (o->given &&
-        catana_cli_parse_real(text, names[w], o->value, -T[w], 1, 1e9,
+        catana_cli_parse_real(text, names[w], o->value, -T[w], 1,
+                              CATANA_CASE_LOAD_MAX_TENSION_CHANGE_N,
                               "tension change in N; T + D > 0", dT[w]))
       return CATANA_EXIT_USAGE;
   }

@@ -13,6 +13,7 @@
 #include <cmocka.h>
 
 #include "case_file.h"
+#include "default_case.h"
 
 /* A one-span case: the seed wires with the given contact tension and EI,
  * span length, positions (JSON array text) and solver. */
@@ -168,6 +169,135 @@ static void more_than_1000_spans_are_refused(void **state) {
   }
 }
 
+/* A copy of `text` with its first `from` replaced by `to`. */
+static char *edit(const char *text, const char *from, const char *to) {
+  const char *at = strstr(text, from);
+  if (!at)
+    fail_msg("'%s' is not in the text", from);
+  size_t n = strlen(text) - strlen(from) + strlen(to) + 1;
+  char *out = malloc(n);
+  assert_non_null(out);
+  snprintf(out, n, "%.*s%s%s", (int)(at - text), text, to, at + strlen(from));
+  return out;
+}
+
+typedef struct {
+  const char *from, *to; /* an edit of the default section */
+  int status;
+  const char *fragment;
+} edge;
+
+static void run_edges(const edge *e, size_t count) {
+  for (size_t i = 0; i < count; ++i) {
+    char *t = edit(catana_default_section_text(), e[i].from, e[i].to);
+    expect(t, e[i].status, e[i].fragment);
+    free(t);
+  }
+}
+
+/* The thermal block and the wires' expansion (issue 6 keys): accepted at
+ * each edge, refused just beyond it. */
+static void thermal_values_are_accepted_to_their_limits(void **state) {
+  (void)state;
+  static const edge e[] = {
+      {"\"youngs_modulus_Pa\": 1.0e11}",
+       "\"youngs_modulus_Pa\": 1.0e11, \"thermal_expansion_per_K\": 1e-3}",
+       CATANA_OK, NULL},
+      {"\"youngs_modulus_Pa\": 1.0e11}",
+       "\"youngs_modulus_Pa\": 1.0e11, \"thermal_expansion_per_K\": 1.1e-3}",
+       CATANA_ERANGE,
+       "contact_wire.thermal_expansion_per_K: 0.0011 is beyond the "
+       "documented limit; expected at most 0.001 1/K"},
+      {"\"youngs_modulus_Pa\": 1.0e11}",
+       "\"youngs_modulus_Pa\": 1.0e11, \"thermal_expansion_per_K\": 0}",
+       CATANA_EINVAL, "contact_wire.thermal_expansion_per_K: 0.0 is not allowed"},
+      {"\"reference_temperature_C\": 10", "\"reference_temperature_C\": -100",
+       CATANA_OK, NULL},
+      {"\"reference_temperature_C\": 10", "\"reference_temperature_C\": 100.5",
+       CATANA_ERANGE,
+       "thermal.reference_temperature_C: 100.5 is beyond the documented "
+       "limits; expected -100 ... 100 C"},
+      {"\"section_length_m\": 750", "\"section_length_m\": 1e6", CATANA_OK,
+       NULL},
+      {"\"section_length_m\": 750", "\"section_length_m\": 0.5", CATANA_ERANGE,
+       "thermal.section_length_m: 0.5 is beyond the documented limits; "
+       "expected 1 ... 1000000 m"},
+      {"\"ruling_span_m\": 55", "\"ruling_span_m\": 1000", CATANA_OK, NULL},
+      {"\"ruling_span_m\": 55", "\"ruling_span_m\": 1001", CATANA_ERANGE,
+       "thermal.ruling_span_m: 1001.0 is beyond the documented limits"},
+      {"\"min_C\": -5, \"max_C\": 35, \"hours\": 24",
+       "\"min_C\": -100, \"max_C\": 100, \"hours\": 10000", CATANA_OK, NULL},
+      {"\"min_C\": -5", "\"min_C\": -101", CATANA_ERANGE,
+       "thermal.temperature.min_C: -101.0 is beyond the documented limits"},
+      {"\"hours\": 24", "\"hours\": 10001", CATANA_ERANGE,
+       "thermal.temperature.hours: 10001.0 is beyond the documented limit; "
+       "expected at most 10000 h"},
+      {"\"steps\": 240", "\"steps\": 1000000", CATANA_OK, NULL},
+      {"\"steps\": 240", "\"steps\": 1000001", CATANA_EINVAL,
+       "thermal.temperature.steps: 1000001.0 is not allowed; expected an "
+       "integer in [1, 1000000]"},
+      {"\"ratio\": 3", "\"ratio\": 100", CATANA_OK, NULL},
+      {"\"ratio\": 3", "\"ratio\": 100.5", CATANA_ERANGE,
+       "thermal.contact_wire.ratio: 100.5 is beyond the documented limit; "
+       "expected at most 100 (docs/limits.md)"},
+      {"\"counterweight_height_m\": 1.8", "\"counterweight_height_m\": -100",
+       CATANA_OK, NULL},
+      {"\"counterweight_height_m\": 1.8}\n  }",
+       "\"counterweight_height_m\": 100.5}\n  }", CATANA_ERANGE,
+       "thermal.messenger_wire.counterweight_height_m: 100.5 is beyond the "
+       "documented limits; expected -100 ... 100 m"},
+  };
+  run_edges(e, sizeof e / sizeof e[0]);
+}
+
+/* "supports" and steady_arm.mass_kg: the top-level keys' ranges apply to
+ * each support. */
+static void support_values_are_accepted_to_their_limits(void **state) {
+  (void)state;
+  static const char *const arm = "\"solver\": {\"method\": \"fem\"},";
+  static const edge e[] = {
+      {arm,
+       "\"solver\": {\"method\": \"fem\"}, \"supports\": [{\"encumbrance_m\": "
+       "20, \"contact_height_m\": -1000}, {}, {}, {}, {}, {}, {}, {}, {}, {}, "
+       "{\"contact_height_m\": 1000, \"steady_arm\": {\"model\": "
+       "\"flexible\", \"stiffness_N_m\": 1e12, \"static_force_N\": -1e7}, "
+       "\"messenger_support\": {\"stiffness_N_m\": 1e12}}],",
+       CATANA_OK, NULL},
+      {arm,
+       "\"solver\": {\"method\": \"fem\"}, \"supports\": [{}, {}, {}, {}, {}, "
+       "{}, {}, {}, {}, {}, {\"encumbrance_m\": 20.5}],",
+       CATANA_ERANGE,
+       "supports[10].encumbrance_m: 20.5 is beyond the documented limit; "
+       "expected at most 20 m"},
+      {arm,
+       "\"solver\": {\"method\": \"fem\"}, \"supports\": [{}, {}, {}, "
+       "{\"contact_height_m\": -1000.5}, {}, {}, {}, {}, {}, {}, {}],",
+       CATANA_ERANGE,
+       "supports[3].contact_height_m: -1000.5 is beyond the documented "
+       "limits; expected -1000 ... 1000 m"},
+      {arm,
+       "\"solver\": {\"method\": \"fem\"}, \"supports\": [{}, {\"steady_arm\": "
+       "{\"model\": \"flexible\", \"stiffness_N_m\": 2e12}}, {}, {}, {}, {}, "
+       "{}, {}, {}, {}, {}],",
+       CATANA_ERANGE,
+       "supports[1].steady_arm.stiffness_N_m: 2000000000000.0 is beyond the "
+       "documented limit; expected at most 1000000000000 N/m"},
+      {arm,
+       "\"solver\": {\"method\": \"fem\"}, \"supports\": [{}, {}, "
+       "{\"messenger_support\": {\"stiffness_N_m\": -1}}, {}, {}, {}, {}, {}, "
+       "{}, {}, {}],",
+       CATANA_EINVAL,
+       "supports[2].messenger_support.stiffness_N_m: -1.0 is not allowed"},
+      {"\"static_force_N\": 0}", "\"static_force_N\": 0, \"mass_kg\": 1000}",
+       CATANA_OK, NULL},
+      {"\"static_force_N\": 0}", "\"static_force_N\": 0, \"mass_kg\": 1000.5}",
+       CATANA_ERANGE,
+       "steady_arm.mass_kg: 1000.5 is beyond the documented limit; expected "
+       "at most 1000 kg"},
+  };
+  run_edges(e, sizeof e / sizeof e[0]);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(span_length_is_accepted_from_1_to_1000_m),
@@ -177,6 +307,8 @@ int main(void) {
       cmocka_unit_test(a_million_modes_are_refused),
       cmocka_unit_test(values_beyond_their_range_are_refused),
       cmocka_unit_test(more_than_1000_spans_are_refused),
+      cmocka_unit_test(thermal_values_are_accepted_to_their_limits),
+      cmocka_unit_test(support_values_are_accepted_to_their_limits),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
