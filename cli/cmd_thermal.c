@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "plot.h"
 #include "plots.h"
+#include "progress.h"
 #include "section_run.h"
 #include "solve.h"
 #include "temperature_csv.h"
@@ -244,7 +245,12 @@ static int compute(const thermal_case *t, thermal_run *r) {
   if (!r->sag_m || !r->warnings)
     goto oom;
   catana_error err = {{0}};
+  double hours = n > 1 ? r->time_h[n - 1] - r->time_h[0] : 0.0;
   for (int i = 0; i < 2; ++i) {
+    catana_cli_progress("thermal", "%s: %s over %zu points (%.1f %s)",
+                        t->u.c->name, wire_label[i], n,
+                        hours >= 2.0 * 8760.0 ? hours / 8760.0 : hours,
+                        hours >= 2.0 * 8760.0 ? "years" : "h");
     catana_thermal_history out = {r->s[i], r->sf[i], r->h[i], NULL};
     int ls = catana_thermal_run(&t->sec, &t->w[i], n, r->temp_C, &out, &err);
     if (ls) {
@@ -258,6 +264,9 @@ static int compute(const thermal_case *t, thermal_run *r) {
   range(r->s[0], n, &clo, &chi);
   range(r->s[1], n, &mlo, &mhi);
   catana_thermal_sag_table *table = NULL;
+  catana_cli_progress("thermal", "%s: sag table of span %zu (%d x %d coupled "
+                      "solves)", t->u.c->name, r->span + 1, SAG_TABLE_NODES,
+                      SAG_TABLE_NODES);
   int ls = catana_thermal_sag_table_alloc(t->u.d, r->span, clo, chi, mlo, mhi,
                                           SAG_TABLE_NODES, &table, &err);
   if (ls)
@@ -636,6 +645,7 @@ int catana_cli_thermal(int argc, char **argv) {
     st = load_history(&t, &r);
   if (!st)
     st = compute(&t, &r);
+  catana_cli_progress_done();
   catana_cli_text out = {0};
   if (!st) {
     int ok = 1;

@@ -160,4 +160,13 @@ done
 grep -qiE '(nan|inf)[^a-z]' "$tmp/thermal.svg" && fail "thermal --svg: nan or inf"
 expect 2 "thermal: --svg" thermal --svg "$tmp/no/such/dir/t.svg"
 
+# progress: on a terminal only (script(1) gives a pseudo-terminal)
+grep -qF "sag table of span" "$tmp/d.err" && fail "thermal: progress on stderr that is not a terminal"
+if command -v script >/dev/null; then
+  script -qec "'$catana' thermal >/dev/null" /dev/null >"$tmp/tty.out" 2>&1 ||
+    fail "thermal under script: exit status $?"
+  grep -qF "sag table of span 5 (5 x 5 coupled solves)" "$tmp/tty.out" ||
+    fail "thermal: no progress on a terminal: $(head -c 300 "$tmp/tty.out")"
+fi
+
 finish cli_thermal
