@@ -802,6 +802,79 @@ static void central_span_tension_change_should_be_the_periodic_span(void **state
   catana_section_design_free(d1);
 }
 
+/* Equilibrium of a state with slack droppers, wire by wire, against an
+ * independent method: on one span with rigid steady arms the contact wire is
+ * a tensioned beam clamped at the registration height (zero end slope) and
+ * the messenger one pinned at the encumbrance; each carries its weight and,
+ * at every dropper, the state's dropper force and the clamps (the messenger
+ * also the dropper's own weight, mass x installed design length), the
+ * contact wire also the uplift.  The exact span solver (deflection.h) with
+ * those loads must give the state's heights at every dropper and at the
+ * uplift: that is every free unknown's equation, not only the totals. */
+static void slack_state_should_satisfy_each_wire_exactly(void **state) {
+  (void)state;
+  section_case c;
+  seed_section_case(&c, 1, CATANA_STEADY_ARM_RIGID);
+  catana_section_design *d = design_ok(&c.sec);
+  catana_section_design_summary ds;
+  catana_section_design_get(d, &ds);
+  double xf = 24.1, P = 400.0;
+  catana_section_load ld = {0};
+  ld.force_count = 1;
+  ld.force_x_m = &xf;
+  ld.force_N = &P;
+  catana_section_state *st = analyse_ok(d, &ld);
+  catana_section_state_summary ss;
+  catana_section_state_get(st, &ss);
+  print_message("one rigid span, %.0f N at %.1f m: %zu slack droppers\n", P, xf,
+                ss.slack_count);
+  assert_true(ss.slack_count >= 2);
+  const double g = 9.81;
+  double pos[10], fc[10], fm[10];
+  for (size_t j = 0; j < 9; j++) {
+    pos[j] = ds.droppers[j].position_m;
+    fc[j] = ss.force_N[j] - 0.195 * g;
+    fm[j] = -ss.force_N[j] - 0.165 * g - 0.117 * g * ds.droppers[j].length_m;
+  }
+  /* the uplift among the contact wire's loads, positions kept increasing */
+  double pc[10], qc[10];
+  size_t n = 0;
+  for (size_t j = 0; j < 9; j++) {
+    if (n == j && pos[j] > xf) {
+      pc[n] = xf;
+      qc[n++] = P;
+    }
+    pc[n] = pos[j];
+    qc[n++] = fc[j];
+  }
+  assert_int_equal(n, 10);
+  const catana_wire *cw = &c.sec.contact_wire, *mw = &c.sec.messenger_wire;
+  catana_span cs = {{55.0, cw->bending_stiffness_Nm2, cw->tension_N, cw->mass_kg_m},
+                    catana_end_clamped(0.0), catana_end_clamped(0.0)};
+  catana_span ms = {{55.0, mw->bending_stiffness_Nm2, mw->tension_N, mw->mass_kg_m},
+                    catana_end_pinned(1.2), catana_end_pinned(1.2)};
+  catana_loads lc = {cw->mass_kg_m * g, 10, pc, qc};
+  catana_loads lm = {mw->mass_kg_m * g, 9, pos, fm};
+  catana_deflection *yc = NULL, *ym = NULL;
+  assert_int_equal(catana_exact_solve(&cs, &lc, &yc, NULL), CATANA_OK);
+  assert_int_equal(catana_exact_solve(&ms, &lm, &ym, NULL), CATANA_OK);
+  double ec = 0.0, em = 0.0;
+  for (size_t j = 0; j < 9; j++) {
+    ec = fmax(ec, fabs(catana_deflection_eval(yc, pos[j], 0) - ss.contact_height_m[j]));
+    em = fmax(em, fabs(catana_deflection_eval(ym, pos[j], 0) - ss.messenger_height_m[j]));
+  }
+  ec = fmax(ec, fabs(catana_deflection_eval(yc, xf, 0) -
+                     catana_section_state_eval(st, CATANA_WIRE_CONTACT, xf, 0)));
+  print_message("against the exact span solver: contact %.2e m, messenger %.2e m\n",
+                ec, em);
+  assert_true(ec < 1e-10);
+  assert_true(em < 1e-10);
+  catana_deflection_free(yc);
+  catana_deflection_free(ym);
+  catana_section_state_free(st);
+  catana_section_design_free(d);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(one_span_section_should_match_the_exact_span_design),
@@ -810,6 +883,7 @@ int main(void) {
       cmocka_unit_test(design_should_balance_all_weights),
       cmocka_unit_test(analysing_the_design_state_should_reproduce_it),
       cmocka_unit_test(large_uplift_should_slacken_several_droppers),
+      cmocka_unit_test(slack_state_should_satisfy_each_wire_exactly),
       cmocka_unit_test(unequal_spans_should_balance_and_reproduce),
       cmocka_unit_test(spring_steady_arm_should_act_in_parallel),
       cmocka_unit_test(elastic_dropper_should_match_the_two_wire_closed_form),
