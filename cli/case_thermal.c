@@ -175,13 +175,14 @@ int catana_case_read_thermal(const catana_case_reader *r, const cJSON *root,
                                    "equation in m",
                                    &t->ruling_span_m, &t->has_ruling_span);
   if (!st && !t->has_ruling_span) {
-    double s1 = 0.0, s3 = 0.0;
-    for (size_t k = 0; k < c->span_count; ++k) {
-      double l = c->spans[k].length_m;
-      s1 += l;
-      s3 += l * l * l;
-    }
-    t->ruling_span_m = sqrt(s3 / s1);
+    double *l = malloc(c->span_count * sizeof *l);
+    if (!l)
+      return catana_case_reader_fail(r, CATANA_ENOMEM, "thermal",
+                                     "out of memory");
+    for (size_t k = 0; k < c->span_count; ++k)
+      l[k] = c->spans[k].length_m;
+    t->ruling_span_m = catana_thermal_ruling_span(c->span_count, l);
+    free(l);
   }
   const cJSON *temp = st ? NULL : cJSON_GetObjectItemCaseSensitive(obj, "temperature");
   if (temp)

@@ -130,6 +130,14 @@ static int is_tensioner(const catana_thermal_wire *w) {
   return w->termination == CATANA_TERMINATION_TENSIONER;
 }
 
+/* The counterweight's height above its lower stop is known: a tensioner
+ * whose case gives counterweight_height_m (without it only the travel is). */
+static int has_height(const thermal_case *t, int i) {
+  const catana_case_thermal *th = t->u.c->thermal;
+  return is_tensioner(&t->w[i]) &&
+         (i ? th->messenger_wire : th->contact_wire).has_counterweight_height;
+}
+
 static void json_pair(cJSON *o, const char *key, double a, double b, int *ok) {
   cJSON *arr = catana_cli_json_add(o, key, cJSON_CreateArray(), ok);
   if (arr) {
@@ -421,7 +429,7 @@ static void print_thermal(catana_cli_text *o, const thermal_case *t,
                            r->time_h[k], r->temp_C[k], r->s[0][k], r->sf[0][k],
                            r->s[1][k], r->sf[1][k]);
     for (int i = 0; i < 2; ++i) {
-      if (is_tensioner(&t->w[i]))
+      if (has_height(t, i))
         catana_cli_text_printf(o, " %13.3f", r->h[i][k]);
       else
         catana_cli_text_printf(o, " %13s", "-");
@@ -465,7 +473,10 @@ static cJSON *thermal_json(const thermal_case *t, const thermal_run *r,
     if (is_tensioner(w)) {
       range(r->h[i], r->n, &lo, &hi);
       catana_cli_json_number(s, "counterweight_travel_m", hi - lo, ok);
-      json_pair(s, "counterweight_height_m", lo, hi, ok);
+      if (has_height(t, i))
+        json_pair(s, "counterweight_height_m", lo, hi, ok);
+      else
+        catana_cli_json_null(s, "counterweight_height_m", ok);
       catana_cli_json_number(s, "friction_N", w->friction_N, ok);
       cJSON *a = catana_cli_json_add(s, "acceptance", cJSON_CreateObject(), ok);
       if (a) {
@@ -510,7 +521,7 @@ static cJSON *thermal_json(const thermal_case *t, const thermal_run *r,
     static const char *const cw[2] = {"contact_wire_counterweight_height_m",
                                       "messenger_wire_counterweight_height_m"};
     for (int i = 0; i < 2; ++i) {
-      if (is_tensioner(&t->w[i]))
+      if (has_height(t, i))
         catana_cli_json_number(p, cw[i], r->h[i][k], ok);
       else
         catana_cli_json_null(p, cw[i], ok);
@@ -523,14 +534,6 @@ static cJSON *thermal_json(const thermal_case *t, const thermal_run *r,
 
 static int write_thermal_csv(const char *dir, const thermal_case *t,
                              const thermal_run *r) {
-  char message[CATANA_ERROR_MESSAGE_SIZE];
-  catana_cli_pending_file file;
-  memset(&file, 0, sizeof file);
-  if (catana_cli_make_directory(dir) != 0) {
-    catana_cli_error("thermal: --csv %s: cannot create the directory: %s", dir,
-                     strerror(errno));
-    return CATANA_EXIT_USAGE;
-  }
   catana_cli_text o = {0};
   catana_cli_text_append(
       &o, "time_h,temperature_C,contact_wire_tension_N,"
@@ -545,29 +548,19 @@ static int write_thermal_csv(const char *dir, const thermal_case *t,
     for (int j = 0; j < 6; ++j)
       catana_cli_format_number(b[j], v[j]);
     for (int i = 0; i < 2; ++i) {
-      if (is_tensioner(&t->w[i]))
+      if (has_height(t, i))
         catana_cli_format_number(b[6 + i], r->h[i][k]);
       else
-        b[6 + i][0] = '\0'; /* fixed: no counterweight */
+        b[6 + i][0] = '\0'; /* fixed, or no counterweight_height_m */
     }
     catana_cli_format_number(b[8], r->sag_m[k] * 1e3);
     catana_cli_text_printf(&o, "%s,%s,%s,%s,%s,%s,%s,%s,%s\n", b[0], b[1],
                            b[2], b[3], b[4], b[5], b[6], b[7], b[8]);
   }
-  char path[4096];
-  snprintf(path, sizeof path, "%s/thermal.csv", dir);
-  int failed = o.failed;
-  int rc = failed ? -1 : catana_cli_prepare_file(path, &o, &file, message);
+  const char *name = "thermal.csv";
+  int st = catana_cli_write_files("thermal", dir, &name, &o, 1);
   catana_cli_text_free(&o);
-  if (rc != 0) {
-    catana_cli_error("thermal: --csv: %s", failed ? "out of memory" : message);
-    return failed ? CATANA_EXIT_FAILURE : CATANA_EXIT_USAGE;
-  }
-  if (catana_cli_commit_files(&file, 1, message) != 0) {
-    catana_cli_error("thermal: --csv: %s", message);
-    return CATANA_EXIT_USAGE;
-  }
-  return CATANA_EXIT_OK;
+  return st;
 }
 
 /* The figure of the history: the wire with a tensioner (the contact wire
@@ -596,7 +589,7 @@ static int write_thermal_svg(const char *path, const thermal_case *t,
                                r->temp_C,
                                r->s[i],
                                r->sf[i],
-                               is_tensioner(&t->w[i]) ? r->h[i] : NULL,
+                               has_height(t, i) ? r->h[i] : NULL,
                                mm + r->n,
                                mm + 2 * r->n,
                                mm};

@@ -46,7 +46,8 @@ static int blank(const char *a, size_t n) {
   return 1;
 }
 
-/* Field k (0-based) of a line, trimmed, into buf; 0 when there is none. */
+/* Field k (0-based) of a line, trimmed, into buf; 0 when there is none, -1
+ * when it does not fit in buf (it is then cut, and must be refused). */
 static int field(const char *a, size_t n, size_t k, char *buf, size_t size) {
   size_t i = 0, f = 0;
   while (f < k && i < n) {
@@ -66,7 +67,7 @@ static int field(const char *a, size_t n, size_t k, char *buf, size_t size) {
   size_t m = j - i < size - 1 ? j - i : size - 1;
   memcpy(buf, a + i, m);
   buf[m] = '\0';
-  return 1;
+  return j - i < size ? 1 : -1;
 }
 
 static size_t field_count(const char *a, size_t n) {
@@ -170,8 +171,16 @@ int catana_temperature_csv_parse(const char *text, const char *source,
       }
     }
     char ft[64], fT[64];
-    field(a, len, ct, ft, sizeof ft);
-    field(a, len, cT, fT, sizeof fT);
+    int lt = field(a, len, ct, ft, sizeof ft);
+    int lT = field(a, len, cT, fT, sizeof fT);
+    if (lt < 0 || lT < 0) {
+      st = fail(err, source,
+                "line %zu, column %s: '%s...' is longer than %zu characters; "
+                "expected a number",
+                line, lt < 0 ? "time_h" : "temperature_C", lt < 0 ? ft : fT,
+                sizeof ft - 1);
+      break;
+    }
     st = number(source, line, "time_h", ft, &t[n], err);
     if (!st)
       st = number(source, line, "temperature_C", fT, &T[n], err);

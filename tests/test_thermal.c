@@ -392,7 +392,7 @@ static void sag_table_should_match_full_coupled_solves(void **state) {
       assert_int_equal(catana_thermal_sag_full(d, 4, pc[i], pm[j], &full, NULL),
                        CATANA_OK);
       double est = catana_thermal_sag_table_eval(t, pc[i], pm[j]);
-      assert_true(fabs(est - full) <= 1e-6);
+      assert_true(fabs(est - full) <= 1e-9); /* measured about 7e-12 m */
     }
   assert_true(isnan(catana_thermal_sag_table_eval(t, 22300.0, 16000.0)));
   catana_thermal_sag_table_free(t);

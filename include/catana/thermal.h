@@ -147,7 +147,8 @@ int catana_thermal_sag_table_alloc(const catana_section_design *d,
                                    catana_thermal_sag_table **out,
                                    catana_error *err);
 void catana_thermal_sag_table_free(catana_thermal_sag_table *t);
-/* Sag (m, positive down) at the tensions; NaN outside the table's range. */
+/* Sag (m, positive down) at the tensions; NaN outside the table's range
+ * (and for t NULL). */
 double catana_thermal_sag_table_eval(const catana_thermal_sag_table *t,
                                      double contact_tension_N,
                                      double messenger_tension_N);

@@ -22,6 +22,9 @@ int catana_thermal_sag_full(const catana_section_design *d, size_t span,
                             double contact_tension_N,
                             double messenger_tension_N, double *sag_m,
                             catana_error *err) {
+  if (!d || !sag_m)
+    return catana_fail(err, CATANA_EINVAL, "%s: NULL pointer",
+                       d ? "sag_m" : "design");
   const catana_section *s = catana_section_design_input(d);
   if (span >= s->span_count)
     return catana_fail(err, CATANA_EINVAL, "span: %zu, expected < %zu", span,
@@ -156,6 +159,8 @@ static void basis(size_t n, const double *xn, const double *w, double x,
 double catana_thermal_sag_table_eval(const catana_thermal_sag_table *t,
                                      double contact_tension_N,
                                      double messenger_tension_N) {
+  if (!t)
+    return NAN;
   /* a relative margin for rounding at the range's ends */
   double mc = 1e-9 * t->c_hi, mm = 1e-9 * t->m_hi;
   if (!(contact_tension_N >= t->c_lo - mc && contact_tension_N <= t->c_hi + mc &&
