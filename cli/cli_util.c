@@ -1,6 +1,7 @@
 /* catana CLI: shared helpers (see cli_util.h). */
 #define _POSIX_C_SOURCE 200809L
 #include "cli_util.h"
+#include "progress.h"
 
 #include <errno.h>
 #include <math.h>
@@ -25,6 +26,7 @@ int catana_cli_exit_status(int status) {
 }
 
 void catana_cli_error(const char *fmt, ...) {
+  catana_cli_progress_done(); /* a message starts its own line */
   va_list ap;
   va_start(ap, fmt);
   fputs("catana: ", stderr);
@@ -487,38 +489,54 @@ int catana_cli_parse_choice(const catana_cli_command_text *text,
   return -1;
 }
 
-int catana_cli_write_files(const char *command, const char *dir,
-                           const char *const *names,
-                           const catana_cli_text *texts, size_t count) {
+int catana_cli_write_outputs(const char *command, const char *dir,
+                             const char *const *names,
+                             const catana_cli_text *texts, size_t count,
+                             const char *svg_path,
+                             const catana_cli_text *svg) {
   char message[CATANA_ERROR_MESSAGE_SIZE];
-  if (catana_cli_make_directory(dir) != 0) {
+  if (dir && count > 0 && catana_cli_make_directory(dir) != 0) {
     catana_cli_error("%s: --csv %s: cannot create the directory: %s", command,
                      dir, strerror(errno));
     return CATANA_EXIT_USAGE;
   }
-  catana_cli_pending_file *files = calloc(count ? count : 1, sizeof *files);
+  size_t n = (dir ? count : 0) + (svg_path ? 1 : 0);
+  catana_cli_pending_file *files = calloc(n ? n : 1, sizeof *files);
   if (!files) {
-    catana_cli_error("%s: --csv: out of memory", command);
+    catana_cli_error("%s: out of memory", command);
     return CATANA_EXIT_FAILURE;
   }
   int st = CATANA_EXIT_OK;
-  for (size_t i = 0; i < count && !st; ++i) {
+  for (size_t i = 0; i < n && !st; ++i) {
+    int is_svg = i == n - 1 && svg_path;
+    const char *option = is_svg ? "--svg" : "--csv";
+    const catana_cli_text *t = is_svg ? svg : &texts[i];
     char path[4096];
-    snprintf(path, sizeof path, "%s/%s", dir, names[i]);
-    if (texts[i].failed) {
-      catana_cli_error("%s: --csv: out of memory", command);
+    if (is_svg)
+      snprintf(path, sizeof path, "%s", svg_path);
+    else
+      snprintf(path, sizeof path, "%s/%s", dir, names[i]);
+    if (t->failed) {
+      catana_cli_error("%s: %s: out of memory", command, option);
       st = CATANA_EXIT_FAILURE;
-    } else if (catana_cli_prepare_file(path, &texts[i], &files[i], message)) {
-      catana_cli_error("%s: --csv: %s", command, message);
+    } else if (catana_cli_prepare_file(path, t, &files[i], message)) {
+      catana_cli_error("%s: %s: %s", command, option, message);
       st = CATANA_EXIT_USAGE;
     }
     if (st)
       catana_cli_discard_files(files, i);
   }
-  if (!st && catana_cli_commit_files(files, count, message) != 0) {
-    catana_cli_error("%s: --csv: %s", command, message);
+  if (!st && catana_cli_commit_files(files, n, message) != 0) {
+    catana_cli_error("%s: %s", command, message);
     st = CATANA_EXIT_USAGE;
   }
   free(files);
   return st;
+}
+
+int catana_cli_write_files(const char *command, const char *dir,
+                           const char *const *names,
+                           const catana_cli_text *texts, size_t count) {
+  return catana_cli_write_outputs(command, dir, names, texts, count, NULL,
+                                  NULL);
 }

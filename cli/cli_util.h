@@ -134,6 +134,13 @@ void catana_cli_discard_files(catana_cli_pending_file *files, size_t count);
 int catana_cli_write_files(const char *command, const char *dir,
                            const char *const *names,
                            const catana_cli_text *texts, size_t count);
+/* The same, and also `svg` to svg_path (either part may be absent: dir or
+ * svg_path NULL): every file or none, renamed into place together. */
+int catana_cli_write_outputs(const char *command, const char *dir,
+                             const char *const *names,
+                             const catana_cli_text *texts, size_t count,
+                             const char *svg_path,
+                             const catana_cli_text *svg);
 
 /* The shortest of %.15g and %.17g that reads back as `v` (what cJSON
  * prints), into buf of at least 32 bytes. */

@@ -223,13 +223,18 @@ static cJSON *design_json(const catana_cli_section *u, const cJSON *warnings,
   return o;
 }
 
-static int write_csv(const char *dir, const catana_cli_section *u) {
+/* --csv DIR (dir, or NULL) and --svg FILE (svg_path, or NULL), all files or
+ * none. */
+static int write_files(const char *dir, const char *svg_path,
+                       const catana_cli_text *svg,
+                       const catana_cli_section *u) {
   const catana_section_design_summary *s = &u->sum;
   catana_cli_text t = {0};
-  catana_cli_text_append(&t, "span,position_m,presag_mm,force_N,length_m,"
-                             "unstretched_length_m,compressed\n");
+  if (dir)
+    catana_cli_text_append(&t, "span,position_m,presag_mm,force_N,length_m,"
+                               "unstretched_length_m,compressed\n");
   size_t j = 0;
-  for (size_t i = 0; i < s->dropper_count; ++i, ++j) {
+  for (size_t i = 0; dir && i < s->dropper_count; ++i, ++j) {
     const catana_section_dropper *d = &s->droppers[i];
     if (i > 0 && d->span != s->droppers[i - 1].span)
       j = 0;
@@ -243,7 +248,8 @@ static int write_csv(const char *dir, const catana_cli_section *u) {
         catana_cli_format_number(f, d->unstretched_length_m), d->compressed);
   }
   const char *name = "design.csv";
-  int st = catana_cli_write_files("design", dir, &name, &t, 1);
+  int st = catana_cli_write_outputs("design", dir, &name, &t, dir ? 1 : 0,
+                                    svg_path, svg);
   catana_cli_text_free(&t);
   return st;
 }
@@ -288,10 +294,9 @@ int catana_cli_design(int argc, char **argv) {
       st = CATANA_EXIT_FAILURE;
     }
   }
-  if (!st && opts[1].given)
-    st = write_csv(opts[1].value, &u);
-  if (!st && opts[2].given)
-    st = catana_plot_write_file("design", opts[2].value, &svg);
+  if (!st && (opts[1].given || opts[2].given))
+    st = write_files(opts[1].given ? opts[1].value : NULL,
+                     opts[2].given ? opts[2].value : NULL, &svg, &u);
   catana_cli_text_free(&svg);
   if (!st) {
     const cJSON *w;

@@ -292,13 +292,16 @@ static void csv_text(const run *u, catana_cli_text *t) {
   }
 }
 
-static int write_csv(const char *dir, const run *runs, size_t n,
-                     int is_default) {
+/* --csv DIR (dir, or NULL) and --svg FILE (svg_path, or NULL), all files or
+ * none. */
+static int write_files(const char *dir, const char *svg_path,
+                       const catana_cli_text *svg, const run *runs, size_t n,
+                       int is_default) {
   char names[CATANA_CLI_MAX_CASES][32];
   const char *name[CATANA_CLI_MAX_CASES];
   catana_cli_text t[CATANA_CLI_MAX_CASES];
   memset(t, 0, sizeof t);
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = 0; dir && i < n; ++i) {
     if (is_default)
       snprintf(names[i], sizeof names[i], "droppers_%s.csv",
                catana_case_steady_arm_name(runs[i].in.steady_arm.model));
@@ -307,7 +310,8 @@ static int write_csv(const char *dir, const run *runs, size_t n,
     name[i] = names[i];
     csv_text(&runs[i], &t[i]);
   }
-  int st = catana_cli_write_files("droppers", dir, name, t, n);
+  int st = catana_cli_write_outputs("droppers", dir, name, t, dir ? n : 0,
+                                    svg_path, svg);
   for (size_t i = 0; i < n; ++i)
     catana_cli_text_free(&t[i]);
   return st;
@@ -403,15 +407,16 @@ int catana_cli_droppers(int argc, char **argv) {
       rs[i] = runs[i].r;
     }
     char message[CATANA_ERROR_MESSAGE_SIZE];
-    if (catana_cli_plot_droppers(cs, rs, cases.count, 1, &svg, message)) {
+    if (catana_cli_plot_droppers(cs, rs, cases.count, runs[0].in.method,
+                                 runs[0].in.modes, 1, &svg, message)) {
       catana_cli_error("droppers: --svg: %s", message);
       st = CATANA_EXIT_FAILURE;
     }
   }
-  if (!st && opts[1].given)
-    st = write_csv(opts[1].value, runs, cases.count, cases.is_default);
-  if (!st && opts[4].given)
-    st = catana_plot_write_file("droppers", opts[4].value, &svg);
+  if (!st && (opts[1].given || opts[4].given))
+    st = write_files(opts[1].given ? opts[1].value : NULL,
+                     opts[4].given ? opts[4].value : NULL, &svg, runs,
+                     cases.count, cases.is_default);
   catana_cli_text_free(&svg);
   if (!st) {
     print_warnings(runs, cases.count);

@@ -532,8 +532,9 @@ static cJSON *thermal_json(const thermal_case *t, const thermal_run *r,
   return o;
 }
 
-static int write_thermal_csv(const char *dir, const thermal_case *t,
-                             const thermal_run *r) {
+/* The series as DIR/thermal.csv's text. */
+static void thermal_csv_text(const thermal_case *t, const thermal_run *r,
+                             catana_cli_text *out) {
   catana_cli_text o = {0};
   catana_cli_text_append(
       &o, "time_h,temperature_C,contact_wire_tension_N,"
@@ -557,16 +558,13 @@ static int write_thermal_csv(const char *dir, const thermal_case *t,
     catana_cli_text_printf(&o, "%s,%s,%s,%s,%s,%s,%s,%s,%s\n", b[0], b[1],
                            b[2], b[3], b[4], b[5], b[6], b[7], b[8]);
   }
-  const char *name = "thermal.csv";
-  int st = catana_cli_write_files("thermal", dir, &name, &o, 1);
-  catana_cli_text_free(&o);
-  return st;
+  *out = o;
 }
 
 /* The figure of the history: the wire with a tensioner (the contact wire
  * first), its tension with and without it, its counterweight, the sag. */
-static int write_thermal_svg(const char *path, const thermal_case *t,
-                             const thermal_run *r) {
+static int thermal_svg_text(const thermal_case *t, const thermal_run *r,
+                            catana_cli_text *svg) {
   int i = !is_tensioner(&t->w[0]) && is_tensioner(&t->w[1]);
   double lo, hi;
   range(r->sag_m, r->n, &lo, &hi);
@@ -584,6 +582,7 @@ static int write_thermal_svg(const char *path, const thermal_case *t,
   snprintf(title, sizeof title, "%s: %s, mid-span sag of span %zu",
            t->u.c->name, wire_label[i], r->span + 1);
   catana_cli_thermal_plot d = {title,
+                               wire_label[i],
                                r->n,
                                r->time_h,
                                r->temp_C,
@@ -593,16 +592,12 @@ static int write_thermal_svg(const char *path, const thermal_case *t,
                                mm + r->n,
                                mm + 2 * r->n,
                                mm};
-  catana_cli_text svg = {0};
   char message[CATANA_ERROR_MESSAGE_SIZE];
-  int st;
-  if (catana_cli_plot_thermal(&d, 1, &svg, message)) {
+  int st = CATANA_EXIT_OK;
+  if (catana_cli_plot_thermal(&d, 1, svg, message)) {
     catana_cli_error("thermal: --svg: %s", message);
     st = CATANA_EXIT_FAILURE;
-  } else {
-    st = catana_plot_write_file("thermal", path, &svg);
   }
-  catana_cli_text_free(&svg);
   free(mm);
   return st;
 }
@@ -655,10 +650,19 @@ int catana_cli_thermal(int argc, char **argv) {
       st = CATANA_EXIT_FAILURE;
     }
   }
-  if (!st && opts[3].given)
-    st = write_thermal_csv(opts[3].value, &t, &r);
+  catana_cli_text csv = {0}, svg = {0};
   if (!st && opts[4].given)
-    st = write_thermal_svg(opts[4].value, &t, &r);
+    st = thermal_svg_text(&t, &r, &svg);
+  if (!st && opts[3].given)
+    thermal_csv_text(&t, &r, &csv);
+  if (!st && (opts[3].given || opts[4].given)) {
+    const char *name = "thermal.csv";
+    st = catana_cli_write_outputs(
+        "thermal", opts[3].given ? opts[3].value : NULL, &name, &csv,
+        opts[3].given ? 1 : 0, opts[4].given ? opts[4].value : NULL, &svg);
+  }
+  catana_cli_text_free(&csv);
+  catana_cli_text_free(&svg);
   if (!st) {
     const cJSON *w;
     cJSON_ArrayForEach(w, r.warnings)

@@ -288,7 +288,10 @@ static void tick_label(char *buf, size_t size, const axis *a, double v) {
 
 /* ---- text output -------------------------------------------------------- */
 
-/* Length of the valid UTF-8 sequence at s, or 0. */
+/* Length of the valid UTF-8 sequence at s that XML may hold, or 0: no
+ * overlong forms, no surrogates (U+D800 ... U+DFFF), nothing above
+ * U+10FFFF, and not the non-characters U+FFFE, U+FFFF (RFC 3629; XML 1.0
+ * Char). */
 static size_t utf8_length(const unsigned char *s) {
   size_t n = s[0] < 0x80             ? 1
              : (s[0] & 0xe0) == 0xc0 ? 2
@@ -297,9 +300,17 @@ static size_t utf8_length(const unsigned char *s) {
                                      : 0;
   if (n == 2 && s[0] < 0xc2)
     return 0; /* overlong */
+  if (n == 4 && s[0] > 0xf4)
+    return 0; /* above U+10FFFF */
   for (size_t i = 1; i < n; ++i)
     if ((s[i] & 0xc0) != 0x80)
       return 0;
+  if ((s[0] == 0xe0 && s[1] < 0xa0) || (s[0] == 0xf0 && s[1] < 0x90))
+    return 0; /* overlong */
+  if ((s[0] == 0xed && s[1] >= 0xa0) || (s[0] == 0xf4 && s[1] >= 0x90))
+    return 0; /* surrogate, or above U+10FFFF */
+  if (s[0] == 0xef && s[1] == 0xbf && s[2] >= 0xbe)
+    return 0; /* U+FFFE, U+FFFF */
   return n;
 }
 
@@ -675,8 +686,12 @@ static void draw_panel(catana_cli_text *t, const catana_plot *p, const panel *q,
       /* figure units per metre vertically over those horizontally */
       double ex =
           (q->height / (ay.hi - ay.lo)) / (PLOT_WIDTH / (ax.hi - ax.lo));
-      snprintf(buf, sizeof buf, "%s (vertical scale exaggerated %.2g x)",
-               q->title, ex);
+      /* two significant figures, never an exponent: 93 x, 230 x, 4.5 x */
+      snprintf(buf, sizeof buf, "%s (vertical scale exaggerated %.*f x)",
+               q->title, ex >= 10.0 ? 0 : 1,
+               ex >= 100.0 ? round(ex / pow(10.0, floor(log10(ex)) - 1.0)) *
+                                 pow(10.0, floor(log10(ex)) - 1.0)
+                           : ex);
     } else {
       snprintf(buf, sizeof buf, "%s", q->title);
     }

@@ -64,7 +64,8 @@ static catana_plot *elevation_plot(const char *title, const char *subtitle) {
 
 int catana_cli_plot_droppers(const catana_case *const *cases,
                              const catana_design_result *const *results,
-                             size_t count, int standalone, catana_cli_text *out,
+                             size_t count, catana_method method, size_t modes,
+                             int standalone, catana_cli_text *out,
                              char *message) {
   if (count == 0)
     return out_of_memory(message);
@@ -76,10 +77,14 @@ int catana_cli_plot_droppers(const catana_case *const *cases,
   double *buf = malloc((4 * n + 2 * nd) * sizeof *buf);
   char title[200], sub[200];
   snprintf(title, sizeof title, "dropper design: %s", c0->name);
-  snprintf(sub, sizeof sub,
-           "one span of %.2f m, %zu droppers; exact solution "
-           "unless the case says modal",
-           l, nd);
+  if (method == CATANA_METHOD_MODAL)
+    snprintf(sub, sizeof sub,
+             "one span of %.2f m, %zu droppers; modal method, %zu modes per "
+             "wire",
+             l, nd, modes);
+  else
+    snprintf(sub, sizeof sub, "one span of %.2f m, %zu droppers; exact solution",
+             l, nd);
   catana_plot *p = buf ? elevation_plot(title, sub) : NULL;
   if (!p) {
     free(buf);
@@ -533,7 +538,10 @@ int catana_cli_plot_thermal(const catana_cli_thermal_plot *d, int standalone,
                   d->temperature_C, NULL);
   if (tension) {
     ++i;
-    catana_plot_set_panel_title(p, i, "contact-wire tension");
+    char panel[64];
+    snprintf(panel, sizeof panel, "%s tension",
+             d->wire ? d->wire : "contact wire");
+    catana_plot_set_panel_title(p, i, panel);
     catana_plot_set_y_axis(p, i, "tension", "N", CATANA_PLOT_LINEAR);
     catana_plot_set_panel_height(p, i, 160.0);
     if (d->tension_tensioner_N)

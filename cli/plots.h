@@ -19,10 +19,12 @@
 
 /* catana droppers: elevation of both wires of the first case with its
  * droppers (vertical scale exaggerated), the contact wire of every case
- * against the target sag (mm), and the dropper forces as bars. */
+ * against the target sag (mm), and the dropper forces as bars; `method` and
+ * `modes` (MODAL only) are what the results were solved with. */
 int catana_cli_plot_droppers(const catana_case *const *cases,
                              const catana_design_result *const *results,
-                             size_t count, int standalone, catana_cli_text *out,
+                             size_t count, catana_method method, size_t modes,
+                             int standalone, catana_cli_text *out,
                              char *message);
 
 /* catana design: the same three panels for a whole section (the wires from
@@ -82,6 +84,7 @@ int catana_cli_plot_sag_envelope(const catana_cli_section *u,
  * time_h and temperature_C, which are required. */
 typedef struct {
   const char *title; /* NULL: "thermal history" */
+  const char *wire;  /* the tension panel's wire; NULL: "contact wire" */
   size_t count;
   const double *time_h;                 /* x axis, h (shown in h up to 72 h,
                                            in days up to 3 years, then years) */

@@ -131,4 +131,10 @@ single=$tmp/single_with_supports.json
 sed 's/"steady_arm"/"supports": [{}, {"contact_height_m": 0.1}], "steady_arm"/' "$examples/seed_rigid.json" >"$single"
 expect 2 "supports: this command takes one span" droppers "$single"
 
+# --csv with a --svg that cannot be written: neither file (all or none)
+expect 2 "design: --svg: $tmp/no/such/dir/d.svg: cannot create" design --csv "$tmp/both" --svg "$tmp/no/such/dir/d.svg"
+[ -e "$tmp/both/design.csv" ] && fail "design --csv with a failing --svg left design.csv"
+expect 2 "droppers: --svg" droppers --csv "$tmp/both2" --svg "$tmp/no/such/dir/d.svg"
+[ -n "$(ls -A "$tmp/both2" 2>/dev/null)" ] && fail "droppers --csv with a failing --svg left files"
+
 finish cli_section

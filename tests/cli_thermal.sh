@@ -159,6 +159,12 @@ for k in "wire temperature" "with tensioner" "without tensioner (fixed ends)" \
 done
 grep -qiE '(nan|inf)[^a-z]' "$tmp/thermal.svg" && fail "thermal --svg: nan or inf"
 expect 2 "thermal: --svg" thermal --svg "$tmp/no/such/dir/t.svg"
+# only the messenger on a tensioner: the figure's tension panel is the messenger's
+sed -e 's/"contact_wire": {"termination": "tensioner", "ratio": 3, "friction_N": 250,/"contact_wire": {"termination": "fixed"},/' \
+  -e '/^                     "counterweight_height_m": 1.8},$/d' "$examples/seed_10_spans.json" >"$tmp/msgr.json"
+ok ms thermal "$tmp/msgr.json" --svg "$tmp/msgr.svg"
+grep -qF ">messenger tension<" "$tmp/msgr.svg" || fail "thermal --svg, messenger tensioner: panel not labelled 'messenger tension'"
+grep -qF ">contact wire tension<" "$tmp/thermal.svg" || fail "thermal --svg: panel not labelled 'contact wire tension'"
 
 # progress: on a terminal only (script(1) gives a pseudo-terminal)
 grep -qF "sag table of span" "$tmp/d.err" && fail "thermal: progress on stderr that is not a terminal"

@@ -351,6 +351,15 @@ static void text_should_be_escaped(void **state) {
   assert_string_equal(e.data, "\xc2\xb0"
                               "C ??&lt;");
   catana_cli_text_free(&e);
+  /* what XML 1.0 cannot hold although the bytes look like UTF-8: a
+   * surrogate (ED A0 80), overlong forms (E0 80 AF, F0 80 80 80), beyond
+   * U+10FFFF (F4 90 80 80), U+FFFE (EF BF BE); each byte becomes '?'; a
+   * 4-byte character (U+1F600) and U+FFFD pass */
+  catana_cli_text u = {0};
+  catana_plot_escape(&u, "a\xed\xa0\x80" "b\xe0\x80\xaf" "c\xf4\x90\x80\x80"
+                         "d\xef\xbf\xbe" "e\xf0\x9f\x98\x80\xef\xbf\xbd");
+  assert_string_equal(u.data, "a???b???c????d???e\xf0\x9f\x98\x80\xef\xbf\xbd");
+  catana_cli_text_free(&u);
   const char *const series[] = {"bars & <more>", NULL};
   check_svg(&t, texts, series);
   catana_cli_text_free(&t);
@@ -375,7 +384,9 @@ static void droppers_figure_for_the_default(void **state) {
   const catana_design_result *rr[2] = {r[0], r[1]};
   catana_cli_text t = {0};
   char message[CATANA_ERROR_MESSAGE_SIZE];
-  assert_int_equal(catana_cli_plot_droppers(cc, rr, 2, 1, &t, message), 0);
+  assert_int_equal(catana_cli_plot_droppers(cc, rr, 2, CATANA_METHOD_EXACT, 0, 1,
+                                           &t, message),
+                   0);
   const char *const texts[] = {"distance along the track (m)", "height (m)",
                                "contact-wire height (mm)",     "force (N)",
                                "vertical scale exaggerated",   NULL};
@@ -561,7 +572,7 @@ static void thermal_figure_from_plain_arrays(void **state) {
     lo[i] = sag[i] - 3.0;
     hi[i] = sag[i] + 3.0;
   }
-  catana_cli_thermal_plot d = {NULL,    N,  t_h, temp, with,
+  catana_cli_thermal_plot d = {NULL, NULL, N,  t_h, temp, with,
                                without, cw, lo,  hi,   sag};
   catana_cli_text t = {0};
   char message[CATANA_ERROR_MESSAGE_SIZE];
@@ -592,7 +603,7 @@ static void thermal_figure_from_plain_arrays(void **state) {
   d.sag_max_mm = NULL;
   assert_int_equal(catana_cli_plot_thermal(&d, 1, &t, message), -1);
   /* only the required curves: one panel */
-  catana_cli_thermal_plot m = {"minimal", N,    t_h,  temp, NULL,
+  catana_cli_thermal_plot m = {"minimal", NULL, N,    t_h,  temp, NULL,
                                NULL,      NULL, NULL, NULL, NULL};
   assert_int_equal(catana_cli_plot_thermal(&m, 1, &t, message), 0);
   const char *const mtexts[] = {"minimal",
