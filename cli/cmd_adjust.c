@@ -157,9 +157,13 @@ static void print_text(catana_cli_text *t, const adjust_run *a) {
                               "  done\n");
     for (size_t j = 0; j < nd; j++)
       if (r->change_m[j] != 0.0)
-        catana_cli_text_printf(t, "%8zu %8zu %+12.1f %15.4f  [ ]\n",
+        catana_cli_text_printf(t, "%8zu %8zu %+12.1f %15.4f  [ ]%s\n",
                                dspan(a, j), a->local[j], r->change_m[j] * 1e3,
-                               r->new_length_m[j]);
+                               r->new_length_m[j],
+                               r->undetermined[j]
+                                   ? "  not determined by the survey: "
+                                     "measure the dropper first"
+                                   : "");
   }
   catana_cli_text_printf(t, "\nafter the changes (predicted): largest "
                             "deviation from the design %.2f mm (droppers and "
@@ -205,6 +209,9 @@ static cJSON *result_json(const adjust_run *a, int *ok) {
     catana_cli_json_number(c, "dropper", (double)a->local[j], ok);
     catana_cli_json_number(c, "change_mm", r->change_m[j] * 1e3, ok);
     catana_cli_json_number(c, "new_length_m", r->new_length_m[j], ok);
+    /* false: the survey does not pin this dropper's length (not measured
+     * near it, or slack): the change is the minimum-norm guess */
+    catana_cli_json_bool(c, "determined", !r->undetermined[j], ok);
   }
   catana_cli_json_number(o, "fit_residual_mm", r->fit_residual_rms_m * 1e3, ok);
   catana_cli_json_number(o, "predicted_max_deviation_mm",
@@ -283,14 +290,6 @@ static cJSON *result_json(const adjust_run *a, int *ok) {
 }
 
 static int write_csv(const char *dir, const adjust_run *a) {
-  char message[CATANA_ERROR_MESSAGE_SIZE];
-  catana_cli_pending_file file;
-  memset(&file, 0, sizeof file);
-  if (catana_cli_make_directory(dir) != 0) {
-    catana_cli_error("adjust: --csv %s: cannot create the directory: %s", dir,
-                     strerror(errno));
-    return CATANA_EXIT_USAGE;
-  }
   const catana_adjust_result *r = a->r;
   catana_cli_text t = {0};
   catana_cli_text_append(&t, "span,dropper,measured_height_mm,"
@@ -309,20 +308,10 @@ static int write_csv(const char *dir, const adjust_run *a) {
         catana_cli_format_number(g, r->target_height_m[j] * 1e3),
         catana_cli_format_number(p, r->predicted_height_m[j] * 1e3));
   }
-  char path[4096];
-  snprintf(path, sizeof path, "%s/adjust.csv", dir);
-  int failed = t.failed;
-  int rc = failed ? -1 : catana_cli_prepare_file(path, &t, &file, message);
+  const char *name = "adjust.csv";
+  int st = catana_cli_write_files("adjust", dir, &name, &t, 1);
   catana_cli_text_free(&t);
-  if (rc != 0) {
-    catana_cli_error("adjust: --csv: %s", failed ? "out of memory" : message);
-    return CATANA_EXIT_USAGE;
-  }
-  if (catana_cli_commit_files(&file, 1, message) != 0) {
-    catana_cli_error("adjust: --csv: %s", message);
-    return CATANA_EXIT_USAGE;
-  }
-  return CATANA_EXIT_OK;
+  return st;
 }
 
 static void print_warnings(const adjust_run *a) {

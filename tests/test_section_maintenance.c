@@ -493,8 +493,11 @@ static catana_tolerance_result *tolerance_ok(const catana_section_design *d,
  * Carlo deviations are normal with the linear sd.  The sample p-quantile then has the standard error
  * sd_i sqrt(p (1 - p) / N) / phi(z_p) (asymptotic normality of sample
  * quantiles); the bound is 4.5 of those (two-sided 7e-6 per comparison,
- * 90 comparisons; over 7 seeds the normalised differences had rms 0.9-1.1
- * and this seed's largest is 4.35, at row 24, p95).  The largest |deviation| of N samples is Gumbel-like
+ * 90 comparisons).  Beside the worst case, the rms of the 90 normalised
+ * differences must be near 1 (0.5 ... 1.6: the rows are correlated, so it
+ * spreads more than for independent ones): a Monte Carlo whose spread is
+ * off by a few per cent everywhere would show there, though no single row
+ * leaves its bound.  The largest |deviation| of N samples is Gumbel-like
  * with scale sd_i / z_max about its median: the bound is 6 scales. */
 static void tolerance_should_agree_with_the_linear_estimate(void **state) {
   (void)state;
@@ -510,6 +513,7 @@ static void tolerance_should_agree_with_the_linear_estimate(void **state) {
   if (r->slack_samples > N / 500)
     fail_msg("%zu of %zu samples have a slack dropper", r->slack_samples, N);
   const double p[3] = {0.05, 0.5, 0.95};
+  double sum2 = 0.0, worst = 0.0;
   for (size_t i = 0; i < r->height_count; i++) {
     double si = r->linear_sd_m[i];
     assert_true(si > 0.5e-3 && si < 5e-3);
@@ -519,6 +523,9 @@ static void tolerance_should_agree_with_the_linear_estimate(void **state) {
       double z = gsl_cdf_ugaussian_Pinv(p[k]);
       double phi = exp(-0.5 * z * z) / 2.5066282746310002; /* sqrt(2 pi) */
       double se = si * sqrt(p[k] * (1 - p[k]) / (double)N) / phi;
+      double u = (mc[k] - lin[k]) / se;
+      sum2 += u * u;
+      worst = fmax(worst, fabs(u));
       if (!(fabs(mc[k] - lin[k]) <= 4.5 * se))
         fail_msg("row %zu, p%.0f: Monte Carlo %.4f mm, linear %.4f mm, bound "
                  "%.4f mm", i, 100 * p[k], mc[k] * 1e3, lin[k] * 1e3,
@@ -528,6 +535,11 @@ static void tolerance_should_agree_with_the_linear_estimate(void **state) {
     assert_true(zmax > 3.0 && zmax < 4.5);
     assert_true(fabs(r->max_abs_m[i] - r->linear_max_abs_m[i]) <= 6.0 * si / zmax);
   }
+  double rms = sqrt(sum2 / (3.0 * (double)r->height_count));
+  print_message("Monte Carlo against the linear estimate: rms %.2f, largest "
+                "%.2f standard errors over %zu comparisons\n",
+                rms, worst, 3 * r->height_count);
+  assert_true(rms > 0.5 && rms < 1.6);
   catana_tolerance_result_free(r);
   catana_section_design_free(d);
 }

@@ -210,6 +210,7 @@ static int estimate(const catana_section_design *d, const catana_survey *sv,
     if (it == ADJUST_MAX_ITER)
       break;
     double alpha = 1.0;
+    int stalled = 0; /* no halving of the step lowers the residual */
     for (int k = 0;; k++, alpha *= 0.5) {
       for (size_t j = 0; j < nd; j++)
         et[j] = r->error_m[j] + alpha * de[j];
@@ -222,13 +223,19 @@ static int estimate(const catana_section_design *d, const catana_survey *sv,
         break;
       }
       double rt = ts ? INFINITY : residual(sv, trial, bt);
-      if (rt < rho || k == 8) {
+      if (!(rt < rho) && k == 8) {
+        catana_length_sensitivity_free(trial);
+        trial = NULL;
         if (ts) { /* every trial leaves a length <= 0 */
           st = ts;
           if (err)
             *err = terr;
-          break;
+        } else { /* keep the best iterate; converged stays 0 */
+          stalled = 1;
         }
+        break;
+      }
+      if (rt < rho) {
         memcpy(r->error_m, et, nd * sizeof *et);
         memcpy(b, bt, m * sizeof *b);
         rho = rt;
@@ -237,8 +244,12 @@ static int estimate(const catana_section_design *d, const catana_survey *sv,
         trial = NULL;
         break;
       }
+      catana_length_sensitivity_free(trial);
+      trial = NULL;
     }
     r->iterations++;
+    if (stalled)
+      break;
   }
   free(et);
   catana_length_sensitivity_free(trial);

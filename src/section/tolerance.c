@@ -80,10 +80,23 @@ static void *tol_run(void *arg) {
     return NULL;
   }
   for (size_t i = t->first; i < t->samples; i += t->stride) {
-    gsl_rng_set(rng, (unsigned long)mix64(mix64(t->seed) ^ (uint64_t)i));
-    for (size_t j = 0; j < t->nd; j++)
+    /* taus2 keeps 32 bits of its seed: consecutive seeds from one mixed
+     * start give every sample of a run its own stream (no two equal for
+     * up to 2^32 samples), whatever thread draws it */
+    gsl_rng_set(rng, (unsigned long)(uint32_t)(mix64(t->seed) + (uint64_t)i));
+    for (size_t j = 0; j < t->nd && !t->status; j++) {
       a.L0[j] = t->d->droppers[j].unstretched_length_m +
                 gsl_ran_gaussian_ziggurat(rng, t->sd);
+      if (!(a.L0[j] > 0.0))
+        t->status = catana_fail(
+            &t->err, CATANA_EINVAL,
+            "sample %zu: dropper %zu would be cut to %g m (<= 0): the "
+            "length error's standard deviation %g m is too large for the "
+            "droppers",
+            i, j + 1, a.L0[j], t->sd);
+    }
+    if (t->status)
+      break;
     if ((t->status = sec_an_solve(&a, &t->err)))
       break;
     double *row = t->dev + i * t->nh;
