@@ -294,8 +294,8 @@ static const key_limit key_limits[] = {
     {"droppers.midspan_presag_mm", -10000.0, 10000.0, 0, "mm"},
     {"spans.droppers.midspan_presag_mm", -10000.0, 10000.0, 0, "mm"},
     {"droppers.mass_kg_m", 0.0, 100.0, 0, "kg/m"},
-    {"droppers.clamp_mass_contact_kg", 0.0, 1000.0, 0, "kg"},
-    {"droppers.clamp_mass_messenger_kg", 0.0, 1000.0, 0, "kg"},
+    {"droppers.clamp_mass_contact_kg", 0.0, 10.0, 0, "kg"},
+    {"droppers.clamp_mass_messenger_kg", 0.0, 10.0, 0, "kg"},
     {"droppers.stiffness_N_m", 0.0, 1e12, 0, "N/m"},
     {"spans.droppers.stiffness_N_m", 0.0, 1e12, 0, "N/m"},
     {"droppers.axial_rigidity_N", 0.0, 1e12, 0, "N"},
@@ -303,7 +303,7 @@ static const key_limit key_limits[] = {
     {"steady_arm.stiffness_N_m", 0.0, 1e12, 0, "N/m"},
     {"steady_arm.static_force_N", -1e7, 1e7, 0, "N"},
     {"messenger_support.stiffness_N_m", 0.0, 1e12, 0, "N/m"},
-    {"steady_arm.mass_kg", 0.0, 1000.0, 0, "kg"},
+    {"steady_arm.mass_kg", 0.0, 50.0, 0, "kg"},
     {"solver.element_length_m", 0.01, 1000.0, 1, "m"},
     /* "supports"[i]: the same ranges as the top-level keys they replace */
     {"supports.encumbrance_m", 0.0, 20.0, 0, "m"},
@@ -1696,9 +1696,10 @@ static int read_load_forces(const reader *r, const cJSON *root,
                      "an array of {\"span\", \"position_m\", \"force_N\"}");
   size_t n = (size_t)cJSON_GetArraySize(arr);
   if (n > CATANA_CASE_LOAD_MAX_FORCES)
-    return fail(r, CATANA_EINVAL, "forces",
-                "has %zu entries; at most %d point forces are allowed", n,
-                CATANA_CASE_LOAD_MAX_FORCES);
+    return fail(r, CATANA_ERANGE, "forces",
+                "has %zu entries; at most %d point forces are allowed "
+                "(docs/limits.md)",
+                n, CATANA_CASE_LOAD_MAX_FORCES);
   l->force_count = n;
   l->force_span = calloc(n ? n : 1, sizeof *l->force_span);
   l->force_position_m = calloc(n ? n : 1, sizeof(double));

@@ -18,7 +18,11 @@ warns() {
 }
 
 # a flexibility system with condition number 3e12 (droppers 1 mm from the supports)
-warns condition "condition number 3.13e+12, beyond 1e12" droppers "$data/warn_condition.json"
+warns condition ", beyond 1e12" droppers "$data/warn_condition.json"
+# the estimate itself is LAPACK's (dgecon), an order of magnitude: between 1e12 and 1e14
+cn=$(sed -n 's/.*condition number \([0-9.e+]*\), beyond 1e12.*/\1/p' "$tmp/condition.err" | head -1)
+awk -v c="$cn" 'BEGIN { exit !(c + 0 > 1e12 && c + 0 < 1e14) }' ||
+  fail "condition: estimate '$cn' not in (1e12, 1e14)"
 # 20 modes: the first dropper is off by 14 N, 8 % (README)
 warns modal20 "modal truncation error estimated at 8.3 % with 20 modes" \
   droppers "$examples/seed_rigid.json" --method modal --modes 20

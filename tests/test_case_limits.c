@@ -288,12 +288,12 @@ static void support_values_are_accepted_to_their_limits(void **state) {
        "{}, {}, {}],",
        CATANA_EINVAL,
        "supports[2].messenger_support.stiffness_N_m: -1.0 is not allowed"},
-      {"\"static_force_N\": 0}", "\"static_force_N\": 0, \"mass_kg\": 1000}",
+      {"\"static_force_N\": 0}", "\"static_force_N\": 0, \"mass_kg\": 50}",
        CATANA_OK, NULL},
-      {"\"static_force_N\": 0}", "\"static_force_N\": 0, \"mass_kg\": 1000.5}",
+      {"\"static_force_N\": 0}", "\"static_force_N\": 0, \"mass_kg\": 50.5}",
        CATANA_ERANGE,
-       "steady_arm.mass_kg: 1000.5 is beyond the documented limit; expected "
-       "at most 1000 kg"},
+       "steady_arm.mass_kg: 50.5 is beyond the documented limit; expected "
+       "at most 50 kg"},
   };
   run_edges(e, sizeof e / sizeof e[0]);
 }

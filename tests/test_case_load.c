@@ -47,7 +47,7 @@ static void expect_cli(const char *path, int status) {
   const char *bin = getenv("CATANA_BIN");
   if (!bin)
     return;
-  char cmd[3200];
+  char cmd[2 * 4096 + 64];
   snprintf(cmd, sizeof cmd, "'%s' analyse --load '%s' 2>/dev/null", bin, path);
   FILE *p = popen(cmd, "r");
   assert_non_null(p);
@@ -80,7 +80,7 @@ static void every_listed_bad_load_is_refused(void **state) {
     *bar1 = *bar2 = '\0';
     int status = atoi(bar1 + 1);
     const char *fragment = bar2 + 1;
-    char path[2200];
+    char path[4096];
     snprintf(path, sizeof path, "%s/%s", data_dir(), line);
     catana_case_load *l = NULL;
     catana_error err = {{0}};
@@ -90,7 +90,7 @@ static void every_listed_bad_load_is_refused(void **state) {
       fail_msg("%s: status %d (exit %d), want exit %d; message: %s", line, st,
                catana_cli_exit_status(st), status, err.message);
     /* the message names the file, then the key path */
-    char head[2300];
+    char head[4096 + 64];
     snprintf(head, sizeof head, "%s: ", path);
     if (strncmp(err.message, head, strlen(head)) != 0 ||
         !strstr(err.message, fragment))
@@ -132,7 +132,7 @@ static void every_bad_load_file_is_listed(void **state) {
 static void a_load_at_the_limits_is_accepted(void **state) {
   (void)state;
   catana_case *c = default_section();
-  char path[1100];
+  char path[4096];
   snprintf(path, sizeof path, "%s/load_edges.json", data_dir());
   catana_case_load *l = NULL;
   catana_error err = {{0}};

@@ -312,10 +312,47 @@ static void dropper_1_mm_from_a_rigid_support(void **state) {
   assert_close(fa[1], fa[0], 0.01, 0.0);
 }
 
+/* The switch between the two forms of the exact solution at k l = 2: with
+ * every kind of end (clamped; a vertical and a rotational spring with a
+ * static force) and several point forces, the solution just below and just
+ * above the switch (tensions a few ulps apart) must agree in y and its first
+ * three derivatives to near rounding (1e-12 of each one's largest value;
+ * measured below 1e-13): both branches solve the same problem.
+ * The pinned-span sine-series test above checks each branch on its own. */
+static void both_forms_agree_at_the_switch(void **state) {
+  (void)state;
+  const double l = 55.0, EI = 195.0, w = 13.24;
+  const double P2 = EI * (2.0 / l) * (2.0 / l); /* k l = 2 */
+  const double pos[4] = {4.5, 16.0, 27.5, 50.5}, f[4] = {80.0, 40.0, -25.0, 60.0};
+  catana_end right = catana_end_guided(3000.0, 45.0, 0.01);
+  right.rotation = CATANA_ROTATION_SPRING;
+  right.rotational_stiffness_Nm_rad = 500.0;
+  const double P[2] = {nextafter(nextafter(P2, 0.0), 0.0),
+                       nextafter(nextafter(P2, INFINITY), INFINITY)};
+  catana_deflection *d[2] = {NULL, NULL};
+  for (int i = 0; i < 2; i++) {
+    catana_span s = {{l, EI, P[i], 1.35}, catana_end_clamped(0.0), right};
+    catana_loads L = {w, 4, pos, f};
+    catana_error err = {{0}};
+    assert_int_equal(catana_exact_solve(&s, &L, &d[i], &err), CATANA_OK);
+  }
+  for (int k = 0; k <= 3; k++) {
+    double scale = 0.0;
+    for (double x = 0.0; x <= l; x += 0.5)
+      scale = fmax(scale, fabs(catana_deflection_eval(d[1], x, k)));
+    for (double x = 0.0; x <= l; x += 0.5)
+      assert_close(catana_deflection_eval(d[0], x, k),
+                   catana_deflection_eval(d[1], x, k), 1e-12, scale);
+  }
+  catana_deflection_free(d[0]);
+  catana_deflection_free(d[1]);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(very_high_tension_matches_the_sine_series),
       cmocka_unit_test(near_pure_beam_matches_the_sine_series),
+      cmocka_unit_test(both_forms_agree_at_the_switch),
       cmocka_unit_test(pure_beam_limit_of_a_clamped_span),
       cmocka_unit_test(tiny_tension_design_agrees_with_the_section_model),
       cmocka_unit_test(tiny_bending_stiffness_gives_the_string),

@@ -8,6 +8,9 @@
  *            + weight x (x - l) / (2P) + sum_j F_j g(x - x_j),
  *            g(r) = -(|r| + e^{-k|r|} / k) / (2P), k = sqrt(P/EI)
  *            (method.md section 5; every term bounded however large k l is);
+ *            below k l = 2 the same solution in the basis 1, x,
+ *            (cosh kx - 1)/k^2, (sinh kx - kx)/k^3 by power series, which
+ *            tends to the pure beam's polynomials as P -> 0 (no cancellation);
  *  - modal:  eigenfunction expansion over N modes (seed Eq. 12-16), with the
  *            load integrals in closed form and the inhomogeneous end
  *            conditions carried by the static homogeneous solution.

@@ -19,7 +19,7 @@
  *   force   g_s(r) = |r|^3 S3(k|r|) / (2 EI)  (-> |r|^3 / (12 EI) as k -> 0)
  * with Sh(z) = sinh z / z, C2 = (cosh z - 1)/z^2, S3 = (sinh z - z)/z^3 and
  * Q4 = (cosh z - 1 - z^2/2)/z^4 summed as power series (|z| < 2 there).
- * g_s differs from g by -cosh(k r)/(2Pk), the weight part from the first
+ * g_s differs from g by +cosh(k r)/(2Pk), the weight part from the first
  * form by a homogeneous solution too, so both branches solve the same
  * problem; the branch follows from k l alone, the same in every call. */
 #include "exact/exact_impl.h"
@@ -34,7 +34,8 @@ int catana_exact_small(double k, double l) {
   return k * l < CATANA_EXACT_SMALL_KL;
 }
 
-/* Sh, C2, S3, Q4 (and cosh) of z, |z| <= 2: 14 terms leave < 1e-25. */
+/* Sh, C2, S3, Q4 (and cosh) of z, |z| <= 2: after 14 terms the first one
+ * left out is below 3e-23 (2^28 / 29!), far below rounding. */
 typedef struct {
   double sh, c2, s3, q4, ch;
 } small_fns;
@@ -124,16 +125,6 @@ static double green(double k, double P, double r, int d) {
   default:
     return k * k * sgn(r) * e / (2.0 * P);
   }
-}
-
-double catana_exact_green_free(const catana_span *span, double k, double r,
-                               int d) {
-  if (catana_exact_small(k, span->beam.length_m)) {
-    double g[4];
-    small_green(k, span->beam.bending_stiffness_Nm2, r, g);
-    return g[d < 0 ? 0 : (d > 3 ? 3 : d)];
-  }
-  return green(k, span->beam.tension_N, r, d);
 }
 
 double catana_exact_load_term(const catana_span *span, double k,

@@ -33,9 +33,6 @@ void catana_exact_basis(double k, double l, double x, int d, double out[4]);
  * d, at x. */
 double catana_exact_load_term(const catana_span *span, double k,
                               const catana_loads *loads, double x, int d);
-/* Green's function part of a unit upward force at xi, derivative d, at x. */
-double catana_exact_green_free(const catana_span *span, double k, double r,
-                               int d);
 
 typedef enum { CATANA_DEFLECTION_EXACT, CATANA_DEFLECTION_MODAL } catana_deflection_kind;
 
