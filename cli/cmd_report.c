@@ -190,9 +190,11 @@ static int compute(report *r) {
     return catana_cli_library_error("report", c, ls, &err);
   if (r->tn->span_count != r->u.sum.span_count || !finite_tension(r->tn))
     return nonfinite(r, "the tension sensitivity");
-  /* The single-span studies (modes, modal method) need the top-level span:
-   * a one-span file or "spans": {"count": N}. */
-  r->single = c->spans_form != CATANA_CASE_SPANS_LIST && c->dropper_count > 0;
+  /* The single-span studies (modes, modal method) need the top-level span
+   * with the top-level supports: a one-span file or "spans": {"count": N},
+   * without a "supports" array (which the span solver cannot take). */
+  r->single = c->spans_form != CATANA_CASE_SPANS_LIST && !c->has_supports &&
+              c->dropper_count > 0;
   if (!r->single)
     return 0;
   catana_design_input in;
@@ -273,6 +275,11 @@ static void section_inputs(catana_cli_text *t, const report *r) {
        c->steady_arm.stiffness_N_m, c->steady_arm.static_force_N);
   else
     kv(t, "steady arm", "%s", catana_case_steady_arm_name(c->steady_arm.model));
+  if (c->has_supports)
+    kv(t, "per support", "\"supports\" sets the encumbrance, registration "
+                         "height, steady arm or messenger support of single "
+                         "supports (the values above are the defaults); the "
+                         "design's support table shows each");
   if (c->messenger_spring)
     kv(t, "messenger supports", "spring %g N/m; %s", c->messenger_stiffness_N_m,
        c->messenger_continuous ? "continuous" : "hinged at interior supports");
@@ -414,8 +421,9 @@ static int section_checks(catana_cli_text *t, const report *r, int *failed) {
       j = 0;
     fbig = fmax(fbig, fabs(d->force_N));
     df = fmax(df, fabs(a.force_N[i] - d->force_N));
+    /* the section's targets: the registration line minus the pre-sag */
     dy = fmax(dy, fabs(a.contact_height_m[i] -
-                       r->u.c->spans[d->span].target_height_m[j]));
+                       r->u.in.section.spans[d->span].target_height_m[j]));
   }
   double w = s->total_weight_N, sup = s->total_support_force_N;
   const double v[] = {fbig, df, dy, w, sup};
@@ -556,9 +564,11 @@ static int section_modes(catana_cli_text *t, const report *r) {
   catana_cli_text_append(t, "<h2 id=\"modes\">6. Natural frequencies</h2>\n");
   if (!r->single) {
     catana_cli_text_append(t, "<p>The case lists spans of their own "
-                              "(\"spans\": [...]); the single-span studies of "
-                              "sections 6 and 7 need one top-level span and "
-                              "are left out.</p>\n");
+                              "(\"spans\": [...]) or supports of their own "
+                              "(\"supports\": [...]); the single-span studies "
+                              "of sections 6 and 7 need one top-level span on "
+                              "the top-level supports and are left "
+                              "out.</p>\n");
     return 0;
   }
   catana_cli_text_append(t, "<p>Each wire of one span as a tensioned beam on "

@@ -71,6 +71,16 @@ grep -qF "rigid steady arm" "$tmp/rigid.html" || fail "report seed_rigid.json: w
 "$catana" report "$data/sec_good_unequal.json" --output "$tmp/u.html" 2>"$tmp/u.err" ||
   fail "report sec_good_unequal.json: $(cat "$tmp/u.err")"
 grep -qF "are left out" "$tmp/u.html" || fail "report of a span list: no note on the single-span studies"
+# per-support registration heights: the checks hold against the section's
+# targets (the registration line minus the pre-sag), the single-span studies
+# are left out
+sed 's/"steady_arm"/"supports": [{}, {"contact_height_m": 0.1}], "steady_arm"/' \
+  "$examples/seed_rigid.json" >"$tmp/sup.json"
+"$catana" report "$tmp/sup.json" -o "$tmp/sup.html" 2>"$tmp/sup.err" ||
+  fail "report with supports: $(cat "$tmp/sup.err")"
+grep -qF 'class="l fail"' "$tmp/sup.html" && fail "report with supports: a check fails"
+[ -s "$tmp/sup.err" ] && fail "report with supports: warns: $(cat "$tmp/sup.err")"
+grep -qF "supports of their own" "$tmp/sup.html" || fail "report with supports: no note on the single-span studies"
 # the checks can fail: a design that needs a compressed dropper does not
 # reproduce (the dropper goes slack); the report says FAIL and warns, exit 0
 "$catana" report "$data/sec_warn_compressed.json" -o "$tmp/c.html" 2>"$tmp/c.err" ||
