@@ -563,42 +563,92 @@ static void thermal_csv_text(const thermal_case *t, const thermal_run *r,
 
 /* The figure of the history: the wire with a tensioner (the contact wire
  * first), its tension with and without it, its counterweight, the sag. */
+/* Points of a figure: a panel is about 600 units wide, so beyond this the
+ * series are thinned (below). */
+#define SVG_MAX_POINTS 4000
+
+/* The indices the figure draws: all of them up to SVG_MAX_POINTS; beyond,
+ * per bucket of consecutive points the first one and where each curve has
+ * its minimum and its maximum, so that no extreme of any curve is lost.
+ * Returns the count (idx has room for n). */
+static size_t svg_indices(const double *const *curves, int ncurves, size_t n,
+                          size_t *idx) {
+  if (n <= SVG_MAX_POINTS) {
+    for (size_t k = 0; k < n; ++k)
+      idx[k] = k;
+    return n;
+  }
+  size_t buckets = SVG_MAX_POINTS / (1 + 2 * (size_t)ncurves), m = 0;
+  for (size_t b = 0; b < buckets; ++b) {
+    size_t k0 = b * n / buckets, k1 = (b + 1) * n / buckets;
+    size_t pick[1 + 2 * 4], np = 0;
+    pick[np++] = k0;
+    for (int c = 0; c < ncurves; ++c) {
+      size_t lo = k0, hi = k0;
+      for (size_t k = k0; k < k1; ++k) {
+        lo = curves[c][k] < curves[c][lo] ? k : lo;
+        hi = curves[c][k] > curves[c][hi] ? k : hi;
+      }
+      pick[np++] = lo;
+      pick[np++] = hi;
+    }
+    for (size_t u = 1; u < np; ++u) /* sort the few picks, drop repeats */
+      for (size_t v = u; v > 0 && pick[v - 1] > pick[v]; --v) {
+        size_t w = pick[v];
+        pick[v] = pick[v - 1];
+        pick[v - 1] = w;
+      }
+    for (size_t u = 0; u < np; ++u)
+      if (u == 0 || pick[u] != pick[u - 1])
+        idx[m++] = pick[u];
+  }
+  if (idx[m - 1] != n - 1)
+    idx[m++] = n - 1;
+  return m;
+}
+
 static int thermal_svg_text(const thermal_case *t, const thermal_run *r,
                             catana_cli_text *svg) {
   int i = !is_tensioner(&t->w[0]) && is_tensioner(&t->w[1]);
   double lo, hi;
   range(r->sag_m, r->n, &lo, &hi);
-  double *mm = malloc(3 * r->n * sizeof(double));
-  if (!mm) {
+  const double *h = has_height(t, i) ? r->h[i] : NULL;
+  const double *curves[4] = {r->temp_C, r->s[i], r->sag_m, h ? h : r->sf[i]};
+  size_t *idx = malloc(r->n * sizeof *idx);
+  double *v = malloc(8 * r->n * sizeof(double));
+  if (!idx || !v) {
+    free(idx);
+    free(v);
     catana_cli_error("thermal: --svg: out of memory");
     return CATANA_EXIT_FAILURE;
   }
-  for (size_t k = 0; k < r->n; ++k) {
-    mm[k] = r->sag_m[k] * 1e3;
-    mm[r->n + k] = lo * 1e3;
-    mm[2 * r->n + k] = hi * 1e3;
+  size_t m = svg_indices(curves, 4, r->n, idx);
+  double *time = v, *temp = v + m, *s = v + 2 * m, *sf = v + 3 * m,
+         *cw = v + 4 * m, *mm = v + 5 * m, *mlo = v + 6 * m, *mhi = v + 7 * m;
+  for (size_t j = 0; j < m; ++j) {
+    size_t k = idx[j];
+    time[j] = r->time_h[k];
+    temp[j] = r->temp_C[k];
+    s[j] = r->s[i][k];
+    sf[j] = r->sf[i][k];
+    cw[j] = h ? h[k] : 0.0;
+    mm[j] = r->sag_m[k] * 1e3;
+    mlo[j] = lo * 1e3;
+    mhi[j] = hi * 1e3;
   }
   char title[160];
   snprintf(title, sizeof title, "%s: %s, mid-span sag of span %zu",
            t->u.c->name, wire_label[i], r->span + 1);
-  catana_cli_thermal_plot d = {title,
-                               wire_label[i],
-                               r->n,
-                               r->time_h,
-                               r->temp_C,
-                               r->s[i],
-                               r->sf[i],
-                               has_height(t, i) ? r->h[i] : NULL,
-                               mm + r->n,
-                               mm + 2 * r->n,
-                               mm};
+  catana_cli_thermal_plot d = {title, wire_label[i], m,   time, temp, s,
+                               sf,    h ? cw : NULL, mlo, mhi,  mm};
   char message[CATANA_ERROR_MESSAGE_SIZE];
   int st = CATANA_EXIT_OK;
   if (catana_cli_plot_thermal(&d, 1, svg, message)) {
     catana_cli_error("thermal: --svg: %s", message);
     st = CATANA_EXIT_FAILURE;
   }
-  free(mm);
+  free(idx);
+  free(v);
   return st;
 }
 

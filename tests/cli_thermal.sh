@@ -159,6 +159,13 @@ for k in "wire temperature" "with tensioner" "without tensioner (fixed ends)" \
 done
 grep -qiE '(nan|inf)[^a-z]' "$tmp/thermal.svg" && fail "thermal --svg: nan or inf"
 expect 2 "thermal: --svg" thermal --svg "$tmp/no/such/dir/t.svg"
+# a year every 10 minutes (52561 points): the figure keeps every curve's
+# extremes but stays small (about 4000 points, well under 1 MB)
+awk 'BEGIN { print "time_h,temperature_C"; pi = atan2(0, -1)
+  for (k = 0; k <= 52560; k++) { h = k / 6; printf "%.4f,%.4f\n", h, 10 - 15 * cos(2 * pi * h / 8760) - 5 * cos(2 * pi * h / 24) } }' >"$tmp/year.csv"
+ok yr thermal --temperature "$tmp/year.csv" --svg "$tmp/year.svg"
+[ "$(wc -c <"$tmp/year.svg")" -lt 1000000 ] || fail "thermal --svg over a year: $(wc -c <"$tmp/year.svg") bytes"
+tail -1 "$tmp/year.svg" | grep -q '</svg>' || fail "thermal --svg over a year: not closed"
 # only the messenger on a tensioner: the figure's tension panel is the messenger's
 sed -e 's/"contact_wire": {"termination": "tensioner", "ratio": 3, "friction_N": 250,/"contact_wire": {"termination": "fixed"},/' \
   -e '/^                     "counterweight_height_m": 1.8},$/d' "$examples/seed_10_spans.json" >"$tmp/msgr.json"
