@@ -15,43 +15,15 @@
 
 #include <catana/catana.h>
 
-#include "seed_case.h"
-
-#define MAX_SPANS 12
-
-typedef struct {
-  catana_section sec;
-  catana_section_span spans[MAX_SPANS];
-  catana_section_support supports[MAX_SPANS + 1];
-} section_case;
+#include "section_case.h"
 
 /* n copies of the seed span (method.md section 3); a steady-arm mass, which
  * must have no static effect. */
 static void seed_section_case(section_case *c, size_t n,
                               catana_steady_arm_model arm) {
-  memset(c, 0, sizeof *c);
   catana_steady_arm sa = {arm, 0.0, 0.0};
-  c->sec = seed_section(c->spans, c->supports, n, sa);
+  section_case_seed(c, n, sa);
   c->sec.steady_arm_mass_kg = 2.0;
-}
-
-static catana_section_design *design_ok(const catana_section *s) {
-  catana_section_design *d = NULL;
-  catana_error err = {{0}};
-  int st = catana_section_design_solve(s, &d, &err);
-  if (st != CATANA_OK)
-    fail_msg("section design failed: %s: %s", catana_strerror(st), err.message);
-  return d;
-}
-
-static catana_section_state *analyse_ok(const catana_section_design *d,
-                                        const catana_section_load *ld) {
-  catana_section_state *st = NULL;
-  catana_error err = {{0}};
-  int rc = catana_section_analyse(d, ld, &st, &err);
-  if (rc != CATANA_OK)
-    fail_msg("analysis failed: %s: %s", catana_strerror(rc), err.message);
-  return st;
 }
 
 static void expect_close(double a, double b, double tol, const char *what) {

@@ -19,29 +19,19 @@
 
 #include <catana/catana.h>
 
-#include "seed_case.h"
-
-#define MAX_SPANS 10
-
-typedef struct {
-  catana_section sec;
-  catana_section_span spans[MAX_SPANS];
-  catana_section_support supports[MAX_SPANS + 1];
-} section_case;
+#include "section_case.h"
 
 /* n seed spans, flexible steady arms of 2000 N/m (the CLI default). */
 static void seed_case_flexible(section_case *c, size_t n) {
-  memset(c, 0, sizeof *c);
   catana_steady_arm sa = {CATANA_STEADY_ARM_FLEXIBLE, 2000.0, 0.0};
-  c->sec = seed_section(c->spans, c->supports, n, sa);
+  section_case_seed(c, n, sa);
 }
 
 /* n seed spans, rigid arms, elastic droppers (k = 2.37e4 N/m), messenger
  * supports as springs of 3.1e5 N/m. */
 static void seed_case_elastic(section_case *c, size_t n) {
-  memset(c, 0, sizeof *c);
   catana_steady_arm sa = {CATANA_STEADY_ARM_RIGID, 0.0, 0.0};
-  c->sec = seed_section(c->spans, c->supports, n, sa);
+  section_case_seed(c, n, sa);
   for (size_t i = 0; i < n; i++) {
     c->spans[i].dropper_model = CATANA_DROPPER_STIFFNESS;
     c->spans[i].dropper_stiffness_N_m = 2.37e4;
@@ -50,15 +40,6 @@ static void seed_case_elastic(section_case *c, size_t n) {
     c->supports[i].messenger_support = CATANA_MESSENGER_SUPPORT_SPRING;
     c->supports[i].messenger_stiffness_N_m = 3.1e5;
   }
-}
-
-static catana_section_design *design_ok(const catana_section *s) {
-  catana_section_design *d = NULL;
-  catana_error err = {{0}};
-  int st = catana_section_design_solve(s, &d, &err);
-  if (st != CATANA_OK)
-    fail_msg("section design failed: %s: %s", catana_strerror(st), err.message);
-  return d;
 }
 
 static catana_length_sensitivity *sens_ok(const catana_section_design *d,
@@ -80,11 +61,7 @@ static void heights(const catana_section_design *d, const double *dL,
   memset(&ld, 0, sizeof ld);
   ld.dropper_length_change_m = dL;
   ld.force_count = nf, ld.force_x_m = fx, ld.force_N = fN;
-  catana_section_state *st = NULL;
-  catana_error err = {{0}};
-  int rc = catana_section_analyse(d, &ld, &st, &err);
-  if (rc != CATANA_OK)
-    fail_msg("analysis failed: %s: %s", catana_strerror(rc), err.message);
+  catana_section_state *st = analyse_ok(d, &ld);
   catana_section_state_summary sm;
   catana_section_state_get(st, &sm);
   const catana_section *s = catana_section_design_input(d);
