@@ -12,6 +12,7 @@
 #include <catana/modes.h>
 
 #include "case_reader.h"
+#include "cli_util.h"
 #include "case_thermal.h"
 #include "temperature_csv.h"
 
@@ -1410,58 +1411,10 @@ static const char *base_name(const char *path) {
   return slash && slash[1] ? slash + 1 : path;
 }
 
-/* The whole file into a NUL-terminated buffer, at most max bytes. */
+/* The whole file, at most CATANA_CASE_FILE_MAX_BYTES (cli_util.h). */
 static int read_all(const reader *r, const char *path, char **text) {
-  FILE *f = fopen(path, "rb");
-  if (!f)
-    return fail(r, CATANA_EINVAL, NULL, "cannot open: %s", strerror(errno));
-  size_t cap = 65536, n = 0;
-  char *buf = malloc(cap + 1);
-  int st = buf ? CATANA_OK : fail(r, CATANA_ENOMEM, NULL, "out of memory");
-  while (!st) {
-    if (n == cap) {
-      if (cap > CATANA_CASE_FILE_MAX_BYTES) {
-        st = fail(r, CATANA_ERANGE, NULL,
-                  "larger than %zu bytes (16 MiB); a case file is refused "
-                  "beyond that",
-                  CATANA_CASE_FILE_MAX_BYTES);
-        break;
-      }
-      size_t grown = cap * 2 > CATANA_CASE_FILE_MAX_BYTES + 1
-                         ? CATANA_CASE_FILE_MAX_BYTES + 1
-                         : cap * 2;
-      char *p = realloc(buf, grown + 1);
-      if (!p) {
-        st = fail(r, CATANA_ENOMEM, NULL, "out of memory");
-        break;
-      }
-      buf = p;
-      cap = grown;
-    }
-    size_t got = fread(buf + n, 1, cap - n, f);
-    n += got;
-    if (got == 0) {
-      if (ferror(f))
-        st = fail(r, CATANA_EINVAL, NULL, "cannot read: %s", strerror(errno));
-      break;
-    }
-  }
-  fclose(f);
-  if (!st && n > CATANA_CASE_FILE_MAX_BYTES)
-    st = fail(r, CATANA_ERANGE, NULL,
-              "larger than %zu bytes (16 MiB); a case file is refused beyond "
-              "that",
-              CATANA_CASE_FILE_MAX_BYTES);
-  if (!st && memchr(buf, '\0', n))
-    st = fail(r, CATANA_EINVAL, NULL,
-              "contains a NUL byte; expected a JSON text file");
-  if (st) {
-    free(buf);
-    return st;
-  }
-  buf[n] = '\0';
-  *text = buf;
-  return CATANA_OK;
+  return catana_cli_read_text_file(path, CATANA_CASE_FILE_MAX_BYTES,
+                                   "a JSON text file", text, r->err);
 }
 
 int catana_case_read_file(const char *path, catana_case **out,

@@ -540,3 +540,71 @@ int catana_cli_write_files(const char *command, const char *dir,
   return catana_cli_write_outputs(command, dir, names, texts, count, NULL,
                                   NULL);
 }
+
+int catana_cli_read_text_file(const char *path, size_t max_bytes,
+                              const char *expected, char **text,
+                              catana_error *err) {
+  *text = NULL;
+  FILE *f = fopen(path, "rb");
+  if (!f)
+    return catana_cli_fail(err, CATANA_EINVAL, "%s: cannot open: %s", path,
+                           strerror(errno));
+  size_t cap = 65536, n = 0;
+  char *buf = malloc(cap + 1);
+  int st = buf ? CATANA_OK
+               : catana_cli_fail(err, CATANA_ENOMEM, "%s: out of memory", path);
+  while (!st) {
+    if (n == cap) {
+      if (cap > max_bytes) {
+        st = catana_cli_fail(err, CATANA_ERANGE,
+                             "%s: larger than %zu bytes (%zu MiB); refused "
+                             "beyond that (docs/limits.md)",
+                             path, max_bytes, max_bytes >> 20);
+        break;
+      }
+      size_t grown = cap * 2 > max_bytes + 1 ? max_bytes + 1 : cap * 2;
+      char *p = realloc(buf, grown + 1);
+      if (!p) {
+        st = catana_cli_fail(err, CATANA_ENOMEM, "%s: out of memory", path);
+        break;
+      }
+      buf = p;
+      cap = grown;
+    }
+    size_t got = fread(buf + n, 1, cap - n, f);
+    n += got;
+    if (got == 0) {
+      if (ferror(f))
+        st = catana_cli_fail(err, CATANA_EINVAL, "%s: cannot read: %s", path,
+                             strerror(errno));
+      break;
+    }
+  }
+  fclose(f);
+  if (!st && n > max_bytes)
+    st = catana_cli_fail(err, CATANA_ERANGE,
+                         "%s: larger than %zu bytes (%zu MiB); refused "
+                         "beyond that (docs/limits.md)",
+                         path, max_bytes, max_bytes >> 20);
+  if (!st && memchr(buf, '\0', n))
+    st = catana_cli_fail(err, CATANA_EINVAL,
+                         "%s: contains a NUL byte; expected %s", path,
+                         expected);
+  if (st) {
+    free(buf);
+    return st;
+  }
+  buf[n] = '\0';
+  *text = buf;
+  return CATANA_OK;
+}
+
+int catana_cli_fail(catana_error *err, int status, const char *fmt, ...) {
+  if (err) {
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err->message, sizeof err->message, fmt, ap);
+    va_end(ap);
+  }
+  return status;
+}

@@ -1,5 +1,6 @@
 /* catana CLI: the survey file of `catana adjust` (see survey_file.h). */
 #include "survey_file.h"
+#include "cli_util.h"
 
 #include <errno.h>
 #include <math.h>
@@ -36,46 +37,8 @@ void catana_survey_file_free(catana_survey_file *f) {
 }
 
 static int read_all(const char *path, char **out, catana_error *err) {
-  FILE *f = fopen(path, "rb");
-  if (!f)
-    return fail(err, CATANA_EINVAL, "%s: cannot open the survey: %s", path,
-                strerror(errno));
-  size_t cap = 4096, n = 0;
-  char *buf = malloc(cap);
-  while (buf) {
-    size_t got = fread(buf + n, 1, cap - n - 1, f);
-    n += got;
-    if (got == 0)
-      break;
-    if (n + 1 == cap) {
-      if (cap > CATANA_CASE_FILE_MAX_BYTES) {
-        free(buf);
-        fclose(f);
-        return fail(err, CATANA_ERANGE, "%s: the survey is larger than %zu "
-                    "bytes", path, (size_t)CATANA_CASE_FILE_MAX_BYTES);
-      }
-      char *grown = realloc(buf, cap * 2);
-      if (!grown)
-        free(buf);
-      buf = grown;
-      cap *= 2;
-    }
-  }
-  int bad = ferror(f);
-  fclose(f);
-  if (!buf)
-    return fail(err, CATANA_ENOMEM, "%s: out of memory", path);
-  if (bad) {
-    free(buf);
-    return fail(err, CATANA_EINVAL, "%s: cannot read the survey", path);
-  }
-  buf[n] = '\0';
-  if (strlen(buf) != n) {
-    free(buf);
-    return fail(err, CATANA_EINVAL, "%s: holds a NUL byte: not a CSV text", path);
-  }
-  *out = buf;
-  return CATANA_OK;
+  return catana_cli_read_text_file(path, CATANA_CASE_FILE_MAX_BYTES,
+                                   "a CSV text file (the survey)", out, err);
 }
 
 /* The field without surrounding blanks, in place. */

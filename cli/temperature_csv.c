@@ -1,5 +1,6 @@
 /* catana CLI: reading a temperature history (temperature_csv.h). */
 #include "temperature_csv.h"
+#include "cli_util.h"
 
 #include <errno.h>
 #include <math.h>
@@ -225,48 +226,12 @@ int catana_temperature_csv_read(const char *path, size_t *count,
                                 catana_error *err) {
   *count = 0;
   *time_h = *temperature_C = NULL;
-  FILE *f = fopen(path, "rb");
-  if (!f)
-    return fail(err, path, "cannot open: %s", strerror(errno));
-  size_t cap = 65536, n = 0;
-  char *buf = malloc(cap + 1);
-  int st = CATANA_OK, oom = buf == NULL;
-  while (!oom) {
-    if (n == cap) {
-      if (cap >= MAX_BYTES) {
-        st = fail(err, path, "larger than %zu bytes; refused", MAX_BYTES);
-        break;
-      }
-      char *p = realloc(buf, 2 * cap + 1);
-      if (!p) {
-        oom = 1;
-        break;
-      }
-      buf = p;
-      cap *= 2;
-    }
-    size_t got = fread(buf + n, 1, cap - n, f);
-    n += got;
-    if (got == 0) {
-      if (ferror(f))
-        st = fail(err, path, "cannot read: %s", strerror(errno));
-      break;
-    }
-  }
-  fclose(f);
-  if (oom) {
-    free(buf);
-    if (err)
-      snprintf(err->message, sizeof err->message, "%s: out of memory", path);
-    return CATANA_ENOMEM;
-  }
-  if (!st && memchr(buf, '\0', n))
-    st = fail(err, path, "contains a NUL byte; expected a CSV text file");
-  if (!st) {
-    buf[n] = '\0';
+  char *buf = NULL;
+  int st = catana_cli_read_text_file(path, MAX_BYTES, "a CSV text file", &buf,
+                                     err);
+  if (!st)
     st = catana_temperature_csv_parse(buf, path, count, time_h, temperature_C,
                                       err);
-  }
   free(buf);
   return st;
 }

@@ -89,7 +89,7 @@ bad columns 's/^3,4,.*/3,4/' "line 23: 2 columns, expected at least 3 (span,drop
 bad header '1s/.*/spam,dropper,height_mm/' "line 1, column 1: header 'spam', expected 'span'"
 printf '# nothing\n\n' >"$tmp/empty.csv"
 expect 2 "$tmp/empty.csv: no survey rows" adjust --measured "$tmp/empty.csv"
-expect 2 "cannot open the survey" adjust --measured "$tmp/nosuch.csv"
+expect 2 "nosuch.csv: cannot open" adjust --measured "$tmp/nosuch.csv"
 expect 2 "option '--measured SURVEY.csv' is required" adjust
 expect 2 "option '--min-change-mm': '-1' is not allowed" adjust --measured "$tmp/flat.csv" --min-change-mm -1
 expect 2 "survey_one_span.csv: line 3, column 2 (dropper): 12 is not a dropper of span 1 (it has 9" adjust "$examples/seed_flexible.json" --measured "$data/survey_one_span.csv"
