@@ -249,12 +249,8 @@ int catana_cli_convergence(int argc, char **argv) {
   if (!st && opts[1].given) {
     catana_cli_text svg = {0};
     char message[CATANA_ERROR_MESSAGE_SIZE];
-    if (catana_cli_plot_convergence(studies, cases.count, 1, &svg, message)) {
-      catana_cli_error("convergence: --svg: %s", message);
-      st = CATANA_EXIT_FAILURE;
-    } else {
-      st = catana_plot_write_file("convergence", opts[1].value, &svg);
-    }
+    int rc = catana_cli_plot_convergence(studies, cases.count, 1, &svg, message);
+    st = catana_plot_write_file("convergence", opts[1].value, rc, &svg, message);
     catana_cli_text_free(&svg);
   }
   if (!st)

@@ -201,12 +201,8 @@ int catana_cli_elasticity(int argc, char **argv) {
   if (!st && opts[4].given) {
     catana_cli_text svg = {0};
     char message[CATANA_ERROR_MESSAGE_SIZE];
-    if (catana_cli_plot_elasticity(&u, r, 1, &svg, message)) {
-      catana_cli_error("elasticity: --svg: %s", message);
-      st = CATANA_EXIT_FAILURE;
-    } else {
-      st = catana_plot_write_file("elasticity", opts[4].value, &svg);
-    }
+    int rc = catana_cli_plot_elasticity(&u, r, 1, &svg, message);
+    st = catana_plot_write_file("elasticity", opts[4].value, rc, &svg, message);
     catana_cli_text_free(&svg);
   }
   if (!st)

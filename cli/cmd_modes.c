@@ -150,13 +150,9 @@ int catana_cli_modes(int argc, char **argv) {
   if (!st && opts[2].given) {
     catana_cli_text svg = {0};
     char message[CATANA_ERROR_MESSAGE_SIZE];
-    if (catana_cli_plot_modes(c, w[0].modes, w[1].modes, count, 1, &svg,
-                              message)) {
-      catana_cli_error("modes: --svg: %s", message);
-      st = CATANA_EXIT_FAILURE;
-    } else {
-      st = catana_plot_write_file("modes", opts[2].value, &svg);
-    }
+    int rc = catana_cli_plot_modes(c, w[0].modes, w[1].modes, count, 1, &svg,
+                                   message);
+    st = catana_plot_write_file("modes", opts[2].value, rc, &svg, message);
     catana_cli_text_free(&svg);
   }
   if (!st)

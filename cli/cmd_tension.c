@@ -279,12 +279,8 @@ int catana_cli_tension(int argc, char **argv) {
   if (!st && opts[3].given) {
     catana_cli_text svg = {0};
     char message[CATANA_ERROR_MESSAGE_SIZE];
-    if (catana_cli_plot_tension(r, 1, &svg, message)) {
-      catana_cli_error("tension: --svg: %s", message);
-      st = CATANA_EXIT_FAILURE;
-    } else {
-      st = catana_plot_write_file("tension", opts[3].value, &svg);
-    }
+    int rc = catana_cli_plot_tension(r, 1, &svg, message);
+    st = catana_plot_write_file("tension", opts[3].value, rc, &svg, message);
     catana_cli_text_free(&svg);
   }
   if (!st)

@@ -811,14 +811,11 @@ int catana_plot_render(const catana_plot *p, int standalone,
 }
 
 int catana_plot_write_file(const char *command, const char *path,
-                           const catana_cli_text *svg) {
-  char message[CATANA_ERROR_MESSAGE_SIZE];
-  catana_cli_pending_file file;
-  memset(&file, 0, sizeof file);
-  if (catana_cli_prepare_file(path, svg, &file, message) != 0 ||
-      catana_cli_commit_files(&file, 1, message) != 0) {
+                           int render_status, const catana_cli_text *svg,
+                           const char *message) {
+  if (render_status) {
     catana_cli_error("%s: --svg: %s", command, message);
-    return CATANA_EXIT_USAGE;
+    return CATANA_EXIT_FAILURE;
   }
-  return CATANA_EXIT_OK;
+  return catana_cli_write_outputs(command, NULL, NULL, NULL, 0, path, svg);
 }
